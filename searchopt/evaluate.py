@@ -1,0 +1,130 @@
+"""The one scorer: ``evaluate(problem, plan)``, eq (16) for the whole team.
+
+It works from geometry alone (aim points, FOV discs, element positions at each epoch), not from
+any planner's candidate tables, so every planner's plan, heuristic or exact, is measured by the
+same independent rule. The team value of the looks S_team, conditioned on the fixed looks S_0
+of agents not planning now (eq 15), is
+
+    r = sum_i w_i * prod_{q in S_0 covering i} (1 - P_D(q)) * (1 - prod_{q in S_team covering i} (1 - P_D(q)))
+
+which equals the sum over agents 1..M of their sequential rewards (16). Objective "reward" is r;
+"rate" is r divided by the agents' total planned flight time (eq 18 for one agent).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .plan import Plan
+from .problem import HorizonProblem
+
+Array = np.ndarray
+TOL = 1e-6
+
+
+class PlanError(ValueError):
+    """A plan that breaks the problem's constraints."""
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    objective: float
+    reward: float
+    flight_time_s: float
+    agent_reward: tuple[float, ...]
+
+
+def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
+    """Every constraint the plan violates, as readable strings (empty: feasible)."""
+    errs: list[str] = []
+    if len(plan.agents) != problem.n_agents:
+        return [f"plan has {len(plan.agents)} agents, problem has {problem.n_agents}"]
+    s = problem.sensor
+    for a, ap in enumerate(plan.agents):
+        try:
+            route = problem.route_for(a, ap.path)
+        except KeyError:
+            errs.append(f"agents[{a}].path {list(ap.path)} is not a candidate path")
+            continue
+        if len(ap.aims) != len(route.epochs):
+            errs.append(f"agents[{a}].aims has {len(ap.aims)} entries, route has "
+                        f"{len(route.epochs)} epochs")
+            continue
+        last = problem.agents[a].last_aim
+        last_e = -1
+        for k, q in enumerate(ap.aims):
+            if q is None:
+                continue
+            e = int(route.epochs[k])
+            if np.hypot(*(np.subtract(q, route.uav[k]))) > s.r_for + TOL:
+                errs.append(f"agents[{a}].aims[{k}] lies outside the FOR at epoch {e}")
+            if not (-TOL <= q[0] <= problem.grid.width + TOL
+                    and -TOL <= q[1] <= problem.grid.height + TOL):
+                errs.append(f"agents[{a}].aims[{k}] lies outside the region")
+            if s.slew_km is not None and last is not None:
+                if np.hypot(*(np.subtract(q, last))) > s.slew_km * (e - last_e) + TOL:
+                    errs.append(f"agents[{a}].aims[{k}] breaks the slew limit")
+            last, last_e = q, e
+    return errs
+
+
+def plan_looks(problem: HorizonProblem, plan: Plan) -> list[tuple[Array, Array, Array]]:
+    """Per agent the looks of its schedule: (epochs (L,), aims (L, 2), P_D (L,))."""
+    out = []
+    for a, ap in enumerate(plan.agents):
+        route = problem.route_for(a, ap.path)
+        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
+        aims = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
+        pd = problem.sensor.p_d(route.uav[k], aims) if len(k) else np.zeros(0)
+        out.append((route.epochs[k], aims, np.asarray(pd, float)))
+    return out
+
+
+def log_nondetect(problem: HorizonProblem, epochs: Array, aims: Array, pd: Array) -> Array:
+    """sum over looks covering element i of log(1 - P_D): cells first, then particles (eq 12)."""
+    nc = problem.n_cells
+    out = np.zeros(nc + len(problem.part_w))
+    if len(epochs) == 0:
+        return out
+    lg = np.log1p(-np.minimum(pd, 1.0 - 1e-15))
+    li, ci = problem.grid.cells_within(aims, problem.sensor.r_fov)
+    np.add.at(out, ci, lg[li])
+    if len(problem.part_w):
+        if int(epochs.max()) >= problem.n_epochs:
+            raise PlanError(f"epoch {int(epochs.max())} has no predicted particle positions")
+        d2 = ((problem.part_pos[epochs] - aims[:, None, :]) ** 2).sum(-1)
+        r2 = problem.sensor.r_fov ** 2
+        out[nc:] = np.where(d2 <= r2 + 1e-12, lg[:, None], 0.0).sum(0)
+    return out
+
+
+def fixed_log_nondetect(problem: HorizonProblem) -> Array:
+    return log_nondetect(problem, problem.fixed_epoch, problem.fixed_aim, problem.fixed_pd)
+
+
+def element_weights(problem: HorizonProblem) -> Array:
+    """w_i conditioned on the fixed looks S_0 (eq 15): the weights every planner sees."""
+    w = np.concatenate([problem.cell_w, problem.part_w])
+    return w * np.exp(fixed_log_nondetect(problem))
+
+
+def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
+    """Team value of ``plan``: eq (16) summed over agents; raises PlanError if infeasible."""
+    errs = check_plan(problem, plan)
+    if errs:
+        raise PlanError("; ".join(errs[:3]) + (f" (+{len(errs) - 3} more)" if len(errs) > 3
+                                                else ""))
+    w = element_weights(problem)
+    acc = np.zeros_like(w)
+    rewards = []
+    before = 0.0
+    for looks in plan_looks(problem, plan):
+        acc += log_nondetect(problem, *looks)
+        total = float(np.dot(w, -np.expm1(acc)))
+        rewards.append(total - before)
+        before = total
+    time = sum(problem.flight_time(a, ap.path) for a, ap in enumerate(plan.agents))
+    obj = before if problem.objective == "reward" else before / max(time, 1e-9)
+    return Evaluation(obj, before, time, tuple(rewards))

@@ -1,0 +1,372 @@
+"""Path-planning graphs for GBMPS (Collins, Riehl & Vegdahl, SPIE 2007).
+
+* Section 2.6 / 3.1 step 1: a base graph ``G = (V, E)`` such that every point of the search
+  region ``R`` lies in ``FOR(e)`` for some edge ``e``, i.e. within ``r_for`` of an edge segment
+  (:func:`hex_lattice`, the paper's degree-3 hexagonal lattice, and the static
+  :func:`square_lattice` baseline of Table 2, row 1).
+* Section 2.7: the dynamic graph ``G_k`` obtained by deleting low-reward vertices and reconnecting
+  the pieces with Delaunay edges (:func:`vertex_mass`, :func:`dynamic_graph`).
+
+All lengths are in km.  Vertex indices of a base graph are stable: a dynamic graph keeps the base
+``positions`` array and only flips ``active``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+from scipy.spatial import Delaunay, QhullError, cKDTree
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+
+
+@dataclass(frozen=True, eq=False)
+class Graph:
+    """Undirected planar path-planning graph (Section 2.6); vertices are candidate waypoints.
+
+    ``positions`` holds *all* base-graph vertices; ``active`` marks those present in this graph
+    and ``edges`` (rows ``i < j``, unique, between active vertices) its edge set.  Arrays are
+    copied, canonicalised and made read-only on construction.  Equality/hash are by identity.
+    """
+
+    positions: FloatArray
+    edges: IntArray
+    active: BoolArray
+    kind: str
+
+    def __post_init__(self) -> None:
+        pos = np.array(self.positions, dtype=np.float64).reshape(-1, 2)
+        act = np.array(self.active, dtype=bool).reshape(-1)
+        e = np.sort(np.array(self.edges, dtype=np.int64).reshape(-1, 2), axis=1)
+        e = np.unique(e, axis=0).reshape(-1, 2)
+        if act.shape[0] != pos.shape[0] or not np.isfinite(pos).all():
+            raise ValueError("positions must be finite (V, 2) and active must be (V,)")
+        if e.size and (e[:, 0] == e[:, 1]).any():
+            raise ValueError("self-loops are not allowed")
+        if e.size and (e.min() < 0 or e.max() >= pos.shape[0] or not act[e].all()):
+            raise ValueError("edges must join active vertices")
+        for name, arr in (("positions", pos), ("edges", e), ("active", act)):
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+
+    @cached_property
+    def _csr(self) -> tuple[IntArray, IntArray]:
+        """CSR adjacency ``(indptr, indices)`` with each row's neighbours sorted."""
+        src = np.concatenate([self.edges[:, 0], self.edges[:, 1]])
+        dst = np.concatenate([self.edges[:, 1], self.edges[:, 0]])
+        order = np.lexsort((dst, src))
+        counts = np.bincount(src, minlength=self.positions.shape[0])
+        indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        return indptr, dst[order]
+
+    def neighbors(self, v: int) -> IntArray:
+        """Sorted indices of the vertices adjacent to ``v``."""
+        indptr, indices = self._csr
+        return indices[indptr[v] : indptr[v + 1]]
+
+    def has_edge(self, u: int, v: int) -> bool:
+        """Whether ``(u, v)`` is an edge of this graph."""
+        nb = self.neighbors(u)
+        k = int(np.searchsorted(nb, v))
+        return k < nb.size and int(nb[k]) == v
+
+    def edge_length(self, u: int, v: int) -> float:
+        """Euclidean distance between vertices ``u`` and ``v`` (need not be an edge)."""
+        return float(np.hypot(*(self.positions[u] - self.positions[v])))
+
+    def is_connected(self) -> bool:
+        """Whether the active vertices form one connected component (vacuously true if <= 1)."""
+        idx = np.flatnonzero(self.active)
+        return idx.size <= 1 or _n_components(idx.size, np.searchsorted(idx, self.edges))[0] == 1
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-able representation (nested lists); :meth:`from_dict` inverts it exactly."""
+        return {
+            "kind": self.kind,
+            "positions": self.positions.tolist(),
+            "edges": self.edges.tolist(),
+            "active": self.active.tolist(),
+        }
+
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> Graph:
+        """Rebuild a graph from :meth:`to_dict` output."""
+        pos = np.array(d["positions"], dtype=np.float64).reshape(-1, 2)
+        return cls(pos, np.array(d["edges"], dtype=np.int64), np.array(d["active"]), d["kind"])
+
+
+def _n_components(n: int, edges: IntArray) -> tuple[int, IntArray]:
+    """Connected components of the graph on ``0..n-1`` with the given edge rows."""
+    adj = coo_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
+    ncomp, labels = connected_components(adj, directed=False)
+    return int(ncomp), labels.astype(np.int64)
+
+
+def _box(width: float, height: float, r_for: float, origin: Sequence[float]) -> FloatArray:
+    if width <= 0 or height <= 0 or r_for <= 0:
+        raise ValueError("width, height and r_for must be positive")
+    ox, oy = float(origin[0]), float(origin[1])
+    return np.array([[ox, oy], [ox + width, oy + height]])
+
+
+def hex_lattice(
+    width: float, height: float, r_for: float, origin: Sequence[float] = (0.0, 0.0)
+) -> Graph:
+    """Degree-3 hexagonal lattice base graph covering ``R`` (Sections 2.6, 2.7, 3.1 step 1).
+
+    Pointy-top honeycomb with edge length ``a = 2 r_for / sqrt(3)``: hexagons are ``2 r_for``
+    (the FOR diameter) across flats and their inradius is ``r_for``, so every point of a hexagon
+    is within ``r_for`` of its boundary.  A hexagon centre sits at the centre of ``R``.
+    Boundary treatment (documented deviation from a pure honeycomb): lattice edges are clipped
+    to ``R``; a clipped edge ends in a new vertex on ``dR`` (a stub shorter than ``a``), and
+    consecutive vertices along each side of ``R`` (plus the four corners) are joined by
+    perimeter edges (length <= ``2a``).  Then each cell is ``hexagon ∩ R`` and its whole
+    boundary consists of edges, so the coverage condition holds exactly up to ``dR``.  Vertices
+    strictly inside ``R`` have degree 3, boundary vertices 3 (stub + two perimeter edges)
+    unless they are corners or lattice vertices lying on ``dR``.
+    """
+    box = _box(width, height, r_for, origin)
+    lo, hi = box
+    tol = 1e-9 * max(width, height, r_for)
+    a = 2.0 * r_for / np.sqrt(3.0)
+    centre = box.mean(axis=0)
+    # Vertex rows y = c_y + 1.5 a j -/+ a/2 at x = c_x + r_for k with k + j odd.
+    nj = int(np.ceil(height / (1.5 * a))) + 2
+    nk = int(np.ceil(width / r_for)) + 2
+    j, k = np.meshgrid(np.arange(-nj, nj + 1), np.arange(-nk, nk + 1), indexing="ij")
+    j, k = j[(j + k) % 2 == 1], k[(j + k) % 2 == 1]
+    jj, kk = np.concatenate([j, j]), np.concatenate([k, k])
+    dy = np.repeat([-0.5 * a, 0.5 * a], j.size)
+    pts = centre + np.column_stack([r_for * kk, 1.5 * a * jj + dy])
+    pairs = cKDTree(pts).query_pairs(1.01 * a, output_type="ndarray").astype(np.int64)
+    pts = _snap(pts, box, tol)
+    inside = ((pts >= lo) & (pts <= hi)).all(axis=1)
+    # Liang-Barsky clipping of every lattice segment u + t (v - u), t in [t0, t1].
+    u, d = pts[pairs[:, 0]], pts[pairs[:, 1]] - pts[pairs[:, 0]]
+    p = np.concatenate([-d, d], axis=1)
+    q = np.concatenate([u - lo, hi - u], axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = q / p
+    t0 = np.where(p < 0, ratio, 0.0).max(axis=1, initial=0.0)
+    t1 = np.where(p > 0, ratio, 1.0).min(axis=1, initial=1.0)
+    ok = ((p != 0) | (q >= 0)).all(axis=1) & ((t1 - t0) * a > tol)
+    pairs, u, d, t0, t1 = pairs[ok], u[ok], d[ok], t0[ok], t1[ok]
+    new_a, new_b = ~inside[pairs[:, 0]], ~inside[pairs[:, 1]]
+    new_pts = _snap(np.concatenate([u + t0[:, None] * d, u + t1[:, None] * d]), box, tol)
+    keep_new = np.concatenate([new_a, new_b])
+    ids = np.cumsum(keep_new) - 1 + len(pts)
+    ends = np.where(keep_new, ids, pairs.T.reshape(-1)).reshape(2, -1).T
+    corners = np.array([lo, [hi[0], lo[1]], [lo[0], hi[1]], hi])
+    all_pts = np.concatenate([pts, new_pts[keep_new]])
+    near = cKDTree(all_pts).query(corners)[0] <= tol
+    all_pts = np.concatenate([all_pts, corners[~near]])
+    used = np.concatenate([inside, np.ones(len(all_pts) - len(pts), bool)])
+    order = np.flatnonzero(used)[np.lexsort(all_pts[used].T)]  # row-major (by y, then x)
+    remap = np.full(len(all_pts), -1, np.int64)
+    remap[order] = np.arange(order.size)
+    final = all_pts[order]
+    return Graph(final, np.concatenate([remap[ends], _perimeter(final, box)]), _ones(final), "hex")
+
+
+def _snap(pts: FloatArray, box: FloatArray, tol: float) -> FloatArray:
+    """Put coordinates within ``tol`` of a side of ``box`` exactly on that side."""
+    out = pts.copy()
+    for b in box:
+        out = np.where(np.abs(out - b) <= tol, b, out)
+    return out
+
+
+def _perimeter(pts: FloatArray, box: FloatArray) -> IntArray:
+    """Edges joining consecutive vertices along each side of the rectangle ``box``."""
+    rows = []
+    for axis in (0, 1):
+        for side in box[:, axis]:
+            idx = np.flatnonzero(pts[:, axis] == side)
+            idx = idx[np.argsort(pts[idx, 1 - axis], kind="stable")]
+            rows.append(np.column_stack([idx[:-1], idx[1:]]))
+    return np.concatenate(rows).astype(np.int64)
+
+
+def _ones(pts: FloatArray) -> BoolArray:
+    return np.ones(len(pts), dtype=bool)
+
+
+def square_lattice(
+    width: float, height: float, r_for: float, origin: Sequence[float] = (0.0, 0.0)
+) -> Graph:
+    """Static square-lattice baseline (Table 2, row 1), spacing ``2 r_for``, degree <= 4.
+
+    Grid lines start at the origin every ``2 r_for``; if the region is not a multiple of the
+    spacing, a last grid line is added on the far side of ``R`` (so the last row/column spacing is
+    smaller).  Every cell then has sides <= ``2 r_for``, so every point of ``R`` is within
+    ``r_for`` of an edge (Section 3.1 step 1).
+    """
+    box = _box(width, height, r_for, origin)
+    s, tol = 2.0 * r_for, 1e-9 * max(width, height, r_for)
+    axes = []
+    for lo, hi in box.T:
+        ticks = np.minimum(lo + s * np.arange(int(np.floor((hi - lo) / s + 1e-9)) + 1), hi)
+        axes.append(np.append(ticks, hi) if hi - ticks[-1] > tol else ticks)
+    nx_, ny_ = len(axes[0]), len(axes[1])
+    gx, gy = np.meshgrid(axes[0], axes[1])  # vertex id = iy * nx_ + ix (row-major)
+    ids = np.arange(nx_ * ny_).reshape(ny_, nx_)
+    horiz = np.column_stack([ids[:, :-1].ravel(), ids[:, 1:].ravel()])
+    vert = np.column_stack([ids[:-1, :].ravel(), ids[1:, :].ravel()])
+    pos = np.column_stack([gx.ravel(), gy.ravel()])
+    return Graph(pos, np.concatenate([horiz, vert]), _ones(pos), "square")
+
+
+def vertex_mass(
+    graph: Graph, points: npt.ArrayLike, weights: npt.ArrayLike, r_for: float
+) -> FloatArray:
+    """Target-state mass within ``r_for`` (inclusive) of each vertex; 0 for inactive vertices.
+
+    This is the reward near a candidate waypoint used to prune vertices in Section 2.7.
+    """
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+    w = np.asarray(weights, dtype=np.float64).reshape(-1)
+    mass = np.zeros(graph.positions.shape[0])
+    act = np.flatnonzero(graph.active)
+    if act.size == 0 or pts.shape[0] == 0:
+        return mass
+    sdm = cKDTree(graph.positions[act]).sparse_distance_matrix(
+        cKDTree(pts), r_for, output_type="ndarray"
+    )
+    mass[act] = np.bincount(sdm["i"], weights=w[sdm["j"]], minlength=act.size)
+    return mass
+
+
+def dynamic_graph(
+    base: Graph,
+    mass: npt.ArrayLike,
+    threshold: float,
+    keep: Sequence[int],
+    min_vertices: int = 12,
+) -> Graph:
+    """Dynamic path-planning graph ``G_k`` (Section 2.7; Section 3.1 step 3).
+
+    Active base vertices with ``mass[v] < threshold`` are deleted, except the ``keep`` vertices
+    (agents' current and committed waypoints).  If fewer than ``min_vertices`` survive, the
+    ``min_vertices`` highest-mass active vertices (ties by lower index) are kept as well.
+    Survivors keep their base edges; the resulting components are reconnected Kruskal-style
+    with the shortest Delaunay edges joining different components (computed as a minimum
+    spanning tree of the component graph; with < 3 or collinear survivors, ``QhullError``,
+    all survivor pairs are candidates instead).  The shortest edge across any cut is a Gabriel
+    hence Delaunay edge, so this equals Kruskal over all pairs.
+    """
+    m = np.asarray(mass, dtype=np.float64).reshape(-1)
+    keep_idx = np.asarray(keep, dtype=np.int64).reshape(-1)
+    if m.shape[0] != base.positions.shape[0]:
+        raise ValueError("mass must have one entry per base vertex")
+    if keep_idx.size and (keep_idx.min() < 0 or keep_idx.max() >= m.size):
+        raise ValueError("keep vertex out of range")
+    if not base.active[keep_idx].all():
+        raise ValueError("keep vertices must be active in the base graph")
+    alive = base.active & (m >= threshold)
+    alive[keep_idx] = True
+    if alive.sum() < min_vertices:
+        cand = np.flatnonzero(base.active)
+        alive[cand[np.argsort(-m[cand], kind="stable")[:min_vertices]]] = True
+    idx = np.flatnonzero(alive)
+    sub = base.edges[alive[base.edges].all(axis=1)]
+    local = np.searchsorted(idx, sub)
+    ncomp, labels = _n_components(idx.size, local)
+    if ncomp > 1:
+        pts = base.positions[idx]
+        extra = _join_components(pts, labels, ncomp, _delaunay_pairs(pts))
+        if extra.shape[0] != ncomp - 1:  # points dropped by Qhull (duplicates): use all pairs
+            extra = _join_components(pts, labels, ncomp, _all_pairs(idx.size))
+        sub = np.concatenate([sub, idx[extra]])
+    return Graph(base.positions, sub, alive, "dynamic")
+
+
+def _all_pairs(n: int) -> IntArray:
+    return np.column_stack(np.triu_indices(n, k=1)).astype(np.int64)
+
+
+def _delaunay_pairs(pts: FloatArray) -> IntArray:
+    """Unique edges of the Delaunay triangulation of ``pts`` (all pairs if Qhull fails)."""
+    if pts.shape[0] < 3:
+        return _all_pairs(pts.shape[0])
+    try:
+        simp = Delaunay(pts).simplices
+    except QhullError:
+        return _all_pairs(pts.shape[0])
+    tri = np.concatenate([simp[:, [0, 1]], simp[:, [1, 2]], simp[:, [0, 2]]])
+    return np.unique(np.sort(tri, axis=1), axis=0).astype(np.int64)
+
+
+def _join_components(pts: FloatArray, labels: IntArray, ncomp: int, cand: IntArray) -> IntArray:
+    """Shortest candidate edges forming a spanning tree over the components (Kruskal)."""
+    la, lb = labels[cand[:, 0]], labels[cand[:, 1]]
+    cross = la != lb
+    cand, la, lb = cand[cross], la[cross], lb[cross]
+    length = np.hypot(*(pts[cand[:, 0]] - pts[cand[:, 1]]).T)
+    order = np.argsort(length, kind="stable")
+    key = np.minimum(la, lb) * ncomp + np.maximum(la, lb)
+    _, first = np.unique(key[order], return_index=True)
+    best = order[first]  # shortest candidate per component pair, sorted by key
+    # +1: csgraph ignores zero weights; a constant shift leaves every spanning tree's rank order.
+    w = coo_matrix((length[best] + 1.0, (la[best], lb[best])), shape=(ncomp, ncomp))
+    tree = minimum_spanning_tree(w).tocoo()
+    row, col = tree.row.astype(np.int64), tree.col.astype(np.int64)
+    tkey = np.minimum(row, col) * ncomp + np.maximum(row, col)
+    return cand[best[np.searchsorted(key[best], tkey)]]
+
+
+def coverage_radius(
+    graph: Graph,
+    width: float,
+    height: float,
+    origin: Sequence[float] = (0.0, 0.0),
+    resolution: float = 0.25,
+) -> float:
+    """Max over a ``resolution``-spaced sample grid of ``R`` of the distance to the nearest edge.
+
+    Checks the coverage condition of Section 2.6 / 3.1 step 1 (``<= r_for``).  Isolated active
+    vertices count as zero-length segments; returns ``inf`` for a graph with no active vertex.
+    Exact per sample: the 12 segments with the nearest midpoints are tested, and samples for
+    which a farther segment could still be nearer (midpoint bound) are re-checked against all.
+    """
+    lo, hi = _box(width, height, resolution, origin)
+    n = np.ceil((hi - lo) / resolution).astype(int) + 1
+    axes = [np.linspace(lo[i], hi[i], n[i]) for i in (0, 1)]
+    samples = np.stack(np.meshgrid(*axes), axis=-1).reshape(-1, 2)
+    isolated = graph.active & (np.diff(graph._csr[0]) == 0)
+    segs = np.concatenate([graph.edges, np.repeat(np.flatnonzero(isolated), 2).reshape(-1, 2)])
+    if segs.shape[0] == 0:
+        return float("inf")
+    a = graph.positions[segs[:, 0]]
+    d = graph.positions[segs[:, 1]] - a
+    k = min(12, segs.shape[0])
+    dmid, near = cKDTree(a + 0.5 * d).query(samples, k=[k] if k == 1 else k)
+    dmid, near = dmid.reshape(len(samples), k), near.reshape(len(samples), k)
+    best = _seg_dist2(samples, a, d, near).min(axis=1)
+    redo = np.flatnonzero(dmid[:, -1] - 0.5 * np.hypot(*d.T).max() < np.sqrt(best))
+    if k < segs.shape[0] and redo.size:  # rare: fall back to all segments, in chunks
+        step = max(1, 2_000_000 // segs.shape[0])
+        for s in range(0, redo.size, step):
+            ids = redo[s : s + step]
+            every = np.broadcast_to(np.arange(segs.shape[0]), (ids.size, segs.shape[0]))
+            best[ids] = _seg_dist2(samples[ids], a, d, every).min(axis=1)
+    return float(np.sqrt(best.max()))
+
+
+def _seg_dist2(p: FloatArray, a: FloatArray, d: FloatArray, sel: npt.ArrayLike) -> FloatArray:
+    """Squared distances from points ``p`` (N, 2) to segments ``a + t d`` selected by ``sel``."""
+    idx = np.asarray(sel)
+    rel = p[:, None, :] - a[idx]
+    dk = d[idx]
+    dd = np.einsum("nkj,nkj->nk", dk, dk)
+    t = np.clip(np.einsum("nkj,nkj->nk", rel, dk) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
+    rel -= t[..., None] * dk
+    return np.einsum("nkj,nkj->nk", rel, rel)

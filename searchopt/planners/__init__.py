@@ -1,0 +1,1 @@
+"""Planners of one HorizonProblem: the GBMPS heuristics (paper 3)."""

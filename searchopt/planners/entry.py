@@ -1,0 +1,16 @@
+"""Registry entry points of the GBMPS heuristics."""
+
+from __future__ import annotations
+
+from ..problem import HorizonProblem
+from ..registry import Budget
+from ..result import SolveResult
+from .gbmps import solve_gbmps
+
+
+def decoupled(problem: HorizonProblem, budget: Budget) -> SolveResult:
+    return solve_gbmps(problem, "decoupled", "decoupled")
+
+
+def coupled(problem: HorizonProblem, budget: Budget) -> SolveResult:
+    return solve_gbmps(problem, "coupled", "coupled")
