@@ -1,14 +1,9 @@
-"""Path-planning graphs for GBMPS (Collins, Riehl & Vegdahl, SPIE 2007).
+"""Path-planning graphs for GBMPS (Collins, Riehl & Vegdahl, SPIE 2007), lengths in km.
 
-* Section 2.6 / 3.1 step 1: a base graph ``G = (V, E)`` such that every point of the search
-  region ``R`` lies in ``FOR(e)`` for some edge ``e``, i.e. within ``r_for`` of an edge segment
-  (:func:`hex_lattice`, the paper's degree-3 hexagonal lattice, and the static
-  :func:`square_lattice` baseline of Table 2, row 1).
-* Section 2.7: the dynamic graph ``G_k`` obtained by deleting low-reward vertices and reconnecting
-  the pieces with Delaunay edges (:func:`vertex_mass`, :func:`dynamic_graph`).
-
-All lengths are in km.  Vertex indices of a base graph are stable: a dynamic graph keeps the base
-``positions`` array and only flips ``active``.
+Sections 2.6 / 3.1 step 1: base graphs with every point of ``R`` within ``r_for`` of an edge
+(:func:`hex_lattice`; :func:`square_lattice`, the Table 2 row 1 baseline).  Section 2.7: dynamic
+graphs ``G_k`` (:func:`vertex_mass`, :func:`dynamic_graph`), which keep the base ``positions`` so
+vertex indices are stable and only ``active`` changes.
 """
 
 from __future__ import annotations
@@ -50,9 +45,9 @@ class Graph:
         e = np.unique(e, axis=0).reshape(-1, 2)
         if act.shape[0] != pos.shape[0] or not np.isfinite(pos).all():
             raise ValueError("positions must be finite (V, 2) and active must be (V,)")
-        if e.size and (e[:, 0] == e[:, 1]).any():
-            raise ValueError("self-loops are not allowed")
-        if e.size and (e.min() < 0 or e.max() >= pos.shape[0] or not act[e].all()):
+        if e.size and ((e[:, 0] == e[:, 1]).any() or e.min() < 0 or e.max() >= len(pos)):
+            raise ValueError("edges must join two distinct existing vertices")
+        if not act[e].all():
             raise ValueError("edges must join active vertices")
         for name, arr in (("positions", pos), ("edges", e), ("active", act)):
             arr.setflags(write=False)
@@ -90,12 +85,8 @@ class Graph:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-able representation (nested lists); :meth:`from_dict` inverts it exactly."""
-        return {
-            "kind": self.kind,
-            "positions": self.positions.tolist(),
-            "edges": self.edges.tolist(),
-            "active": self.active.tolist(),
-        }
+        arrays = {k: getattr(self, k).tolist() for k in ("positions", "edges", "active")}
+        return {"kind": self.kind, **arrays}
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Graph:
@@ -114,8 +105,7 @@ def _n_components(n: int, edges: IntArray) -> tuple[int, IntArray]:
 def _box(width: float, height: float, r_for: float, origin: Sequence[float]) -> FloatArray:
     if width <= 0 or height <= 0 or r_for <= 0:
         raise ValueError("width, height and r_for must be positive")
-    ox, oy = float(origin[0]), float(origin[1])
-    return np.array([[ox, oy], [ox + width, oy + height]])
+    return np.array([[origin[0], origin[1]], [origin[0] + width, origin[1] + height]], float)
 
 
 def hex_lattice(
@@ -123,16 +113,13 @@ def hex_lattice(
 ) -> Graph:
     """Degree-3 hexagonal lattice base graph covering ``R`` (Sections 2.6, 2.7, 3.1 step 1).
 
-    Pointy-top honeycomb with edge length ``a = 2 r_for / sqrt(3)``: hexagons are ``2 r_for``
-    (the FOR diameter) across flats and their inradius is ``r_for``, so every point of a hexagon
-    is within ``r_for`` of its boundary.  A hexagon centre sits at the centre of ``R``.
-    Boundary treatment (documented deviation from a pure honeycomb): lattice edges are clipped
-    to ``R``; a clipped edge ends in a new vertex on ``dR`` (a stub shorter than ``a``), and
-    consecutive vertices along each side of ``R`` (plus the four corners) are joined by
-    perimeter edges (length <= ``2a``).  Then each cell is ``hexagon ∩ R`` and its whole
-    boundary consists of edges, so the coverage condition holds exactly up to ``dR``.  Vertices
-    strictly inside ``R`` have degree 3, boundary vertices 3 (stub + two perimeter edges)
-    unless they are corners or lattice vertices lying on ``dR``.
+    Pointy-top honeycomb, edge ``a = 2 r_for / sqrt(3)``: hexagons are ``2 r_for`` (the FOR
+    diameter) across flats, inradius ``r_for``; a hexagon centre is at the centre of ``R``.
+    Boundary (documented deviation): lattice edges are clipped to ``R`` (stubs < ``a`` ending in
+    new vertices on ``dR``) and consecutive vertices along each side, plus the 4 corners, are
+    joined by perimeter edges (<= ``2a``).  Every cell ``hexagon ∩ R`` is then bounded by edges,
+    so the coverage condition holds exactly up to ``dR``.  Interior vertices have degree 3,
+    boundary ones 3 too (stub + 2 perimeter) except corners and lattice vertices on ``dR``.
     """
     box = _box(width, height, r_for, origin)
     lo, hi = box
@@ -142,11 +129,9 @@ def hex_lattice(
     # Vertex rows y = c_y + 1.5 a j -/+ a/2 at x = c_x + r_for k with k + j odd.
     nj = int(np.ceil(height / (1.5 * a))) + 2
     nk = int(np.ceil(width / r_for)) + 2
-    j, k = np.meshgrid(np.arange(-nj, nj + 1), np.arange(-nk, nk + 1), indexing="ij")
-    j, k = j[(j + k) % 2 == 1], k[(j + k) % 2 == 1]
-    jj, kk = np.concatenate([j, j]), np.concatenate([k, k])
-    dy = np.repeat([-0.5 * a, 0.5 * a], j.size)
-    pts = centre + np.column_stack([r_for * kk, 1.5 * a * jj + dy])
+    grid = np.meshgrid(np.arange(-nj, nj + 1), np.arange(-nk, nk + 1), [-0.5, 0.5])
+    j, k, half = (g.ravel() for g in grid)
+    pts = (centre + np.column_stack([r_for * k, a * (1.5 * j + half)]))[(j + k) % 2 == 1]
     pairs = cKDTree(pts).query_pairs(1.01 * a, output_type="ndarray").astype(np.int64)
     pts = _snap(pts, box, tol)
     inside = ((pts >= lo) & (pts <= hi)).all(axis=1)
@@ -160,9 +145,8 @@ def hex_lattice(
     t1 = np.where(p > 0, ratio, 1.0).min(axis=1, initial=1.0)
     ok = ((p != 0) | (q >= 0)).all(axis=1) & ((t1 - t0) * a > tol)
     pairs, u, d, t0, t1 = pairs[ok], u[ok], d[ok], t0[ok], t1[ok]
-    new_a, new_b = ~inside[pairs[:, 0]], ~inside[pairs[:, 1]]
     new_pts = _snap(np.concatenate([u + t0[:, None] * d, u + t1[:, None] * d]), box, tol)
-    keep_new = np.concatenate([new_a, new_b])
+    keep_new = ~inside[pairs.T.reshape(-1)]
     ids = np.cumsum(keep_new) - 1 + len(pts)
     ends = np.where(keep_new, ids, pairs.T.reshape(-1)).reshape(2, -1).T
     corners = np.array([lo, [hi[0], lo[1]], [lo[0], hi[1]], hi])
@@ -174,7 +158,8 @@ def hex_lattice(
     remap = np.full(len(all_pts), -1, np.int64)
     remap[order] = np.arange(order.size)
     final = all_pts[order]
-    return Graph(final, np.concatenate([remap[ends], _perimeter(final, box)]), _ones(final), "hex")
+    edges = np.concatenate([remap[ends], _perimeter(final, box)])
+    return Graph(final, edges, np.ones(len(final), bool), "hex")
 
 
 def _snap(pts: FloatArray, box: FloatArray, tol: float) -> FloatArray:
@@ -196,19 +181,14 @@ def _perimeter(pts: FloatArray, box: FloatArray) -> IntArray:
     return np.concatenate(rows).astype(np.int64)
 
 
-def _ones(pts: FloatArray) -> BoolArray:
-    return np.ones(len(pts), dtype=bool)
-
-
 def square_lattice(
     width: float, height: float, r_for: float, origin: Sequence[float] = (0.0, 0.0)
 ) -> Graph:
     """Static square-lattice baseline (Table 2, row 1), spacing ``2 r_for``, degree <= 4.
 
-    Grid lines start at the origin every ``2 r_for``; if the region is not a multiple of the
-    spacing, a last grid line is added on the far side of ``R`` (so the last row/column spacing is
-    smaller).  Every cell then has sides <= ``2 r_for``, so every point of ``R`` is within
-    ``r_for`` of an edge (Section 3.1 step 1).
+    Grid lines every ``2 r_for`` from the origin, plus a closing line on the far side of ``R``
+    when the size is not a multiple (last spacing smaller): cells have sides <= ``2 r_for``, so
+    every point is within ``r_for`` of an edge (Section 3.1 step 1).
     """
     box = _box(width, height, r_for, origin)
     s, tol = 2.0 * r_for, 1e-9 * max(width, height, r_for)
@@ -222,7 +202,7 @@ def square_lattice(
     horiz = np.column_stack([ids[:, :-1].ravel(), ids[:, 1:].ravel()])
     vert = np.column_stack([ids[:-1, :].ravel(), ids[1:, :].ravel()])
     pos = np.column_stack([gx.ravel(), gy.ravel()])
-    return Graph(pos, np.concatenate([horiz, vert]), _ones(pos), "square")
+    return Graph(pos, np.concatenate([horiz, vert]), np.ones(len(pos), bool), "square")
 
 
 def vertex_mass(
@@ -254,14 +234,13 @@ def dynamic_graph(
 ) -> Graph:
     """Dynamic path-planning graph ``G_k`` (Section 2.7; Section 3.1 step 3).
 
-    Active base vertices with ``mass[v] < threshold`` are deleted, except the ``keep`` vertices
-    (agents' current and committed waypoints).  If fewer than ``min_vertices`` survive, the
-    ``min_vertices`` highest-mass active vertices (ties by lower index) are kept as well.
-    Survivors keep their base edges; the resulting components are reconnected Kruskal-style
-    with the shortest Delaunay edges joining different components (computed as a minimum
-    spanning tree of the component graph; with < 3 or collinear survivors, ``QhullError``,
-    all survivor pairs are candidates instead).  The shortest edge across any cut is a Gabriel
-    hence Delaunay edge, so this equals Kruskal over all pairs.
+    Deletes active base vertices with ``mass[v] < threshold`` except ``keep`` (agents' current
+    and committed waypoints); if fewer than ``min_vertices`` survive, the ``min_vertices``
+    highest-mass active vertices (ties: lower index) are kept too.  Survivors keep their base
+    edges and the components are joined Kruskal-style by the shortest Delaunay edges between
+    different components (an MST of the component graph; all survivor pairs are candidates when
+    there are < 3 survivors or Qhull fails).  Shortest cut edges are Gabriel, hence Delaunay,
+    edges, so this equals Kruskal over all pairs.
     """
     m = np.asarray(mass, dtype=np.float64).reshape(-1)
     keep_idx = np.asarray(keep, dtype=np.int64).reshape(-1)
@@ -320,7 +299,7 @@ def _join_components(pts: FloatArray, labels: IntArray, ncomp: int, cand: IntArr
     tree = minimum_spanning_tree(w).tocoo()
     row, col = tree.row.astype(np.int64), tree.col.astype(np.int64)
     tkey = np.minimum(row, col) * ncomp + np.maximum(row, col)
-    return cand[best[np.searchsorted(key[best], tkey)]]
+    return np.asarray(cand[best[np.searchsorted(key[best], tkey)]], dtype=np.int64)
 
 
 def coverage_radius(
@@ -332,10 +311,9 @@ def coverage_radius(
 ) -> float:
     """Max over a ``resolution``-spaced sample grid of ``R`` of the distance to the nearest edge.
 
-    Checks the coverage condition of Section 2.6 / 3.1 step 1 (``<= r_for``).  Isolated active
-    vertices count as zero-length segments; returns ``inf`` for a graph with no active vertex.
-    Exact per sample: the 12 segments with the nearest midpoints are tested, and samples for
-    which a farther segment could still be nearer (midpoint bound) are re-checked against all.
+    Checks the coverage condition of Sections 2.6 / 3.1 step 1 (``<= r_for``).  Isolated active
+    vertices count as points; ``inf`` if nothing is active.  Exact: the 12 segments with nearest
+    midpoints are tested, samples a farther segment could beat are re-checked against all.
     """
     lo, hi = _box(width, height, resolution, origin)
     n = np.ceil((hi - lo) / resolution).astype(int) + 1
@@ -348,8 +326,7 @@ def coverage_radius(
     a = graph.positions[segs[:, 0]]
     d = graph.positions[segs[:, 1]] - a
     k = min(12, segs.shape[0])
-    dmid, near = cKDTree(a + 0.5 * d).query(samples, k=[k] if k == 1 else k)
-    dmid, near = dmid.reshape(len(samples), k), near.reshape(len(samples), k)
+    dmid, near = (x.reshape(len(samples), k) for x in cKDTree(a + 0.5 * d).query(samples, k))
     best = _seg_dist2(samples, a, d, near).min(axis=1)
     redo = np.flatnonzero(dmid[:, -1] - 0.5 * np.hypot(*d.T).max() < np.sqrt(best))
     if k < segs.shape[0] and redo.size:  # rare: fall back to all segments, in chunks
@@ -369,4 +346,4 @@ def _seg_dist2(p: FloatArray, a: FloatArray, d: FloatArray, sel: npt.ArrayLike) 
     dd = np.einsum("nkj,nkj->nk", dk, dk)
     t = np.clip(np.einsum("nkj,nkj->nk", rel, dk) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)
     rel -= t[..., None] * dk
-    return np.einsum("nkj,nkj->nk", rel, rel)
+    return np.asarray(np.einsum("nkj,nkj->nk", rel, rel), dtype=np.float64)
