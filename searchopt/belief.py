@@ -18,7 +18,12 @@ Array = np.ndarray
 
 @dataclass(frozen=True)
 class GridSpec:
-    """Occupancy grid C: nx * ny square cells of side ``cell`` over [0, width] x [0, height]."""
+    """Occupancy grid C over [0, width] x [0, height] (2.2, 2.4).
+
+    ``cell`` is the nominal side s = h / sqrt(2); the grid has floor(width / s) columns and
+    floor(height / s) rows whose cells are stretched to tile R exactly (1.0714 km instead of
+    1.0607 km for the paper's 75 km region, which gives the paper's 70 x 70 grid).
+    """
 
     width: float
     height: float
@@ -26,38 +31,48 @@ class GridSpec:
 
     @property
     def nx(self) -> int:
-        return int(np.ceil(self.width / self.cell - 1e-9))
+        return max(1, int(np.floor(self.width / self.cell + 1e-9)))
 
     @property
     def ny(self) -> int:
-        return int(np.ceil(self.height / self.cell - 1e-9))
+        return max(1, int(np.floor(self.height / self.cell + 1e-9)))
+
+    @property
+    def dx(self) -> float:
+        return self.width / self.nx
+
+    @property
+    def dy(self) -> float:
+        return self.height / self.ny
 
     @property
     def n(self) -> int:
         return self.nx * self.ny
 
     def centres(self) -> Array:
-        """(n, 2) cell centres x_i^p, row-major: index = iy * nx + ix (edge cells clipped to R)."""
-        xs = np.minimum((np.arange(self.nx) + 0.5) * self.cell, self.width)
-        ys = np.minimum((np.arange(self.ny) + 0.5) * self.cell, self.height)
-        gx, gy = np.meshgrid(xs, ys)
+        """(n, 2) cell centres x_i^p, row-major: index = iy * nx + ix."""
+        gx, gy = np.meshgrid(
+            (np.arange(self.nx) + 0.5) * self.dx, (np.arange(self.ny) + 0.5) * self.dy
+        )
         return np.column_stack([gx.ravel(), gy.ravel()])
 
     def cells_within(self, points: Array, radius: float) -> tuple[Array, Array]:
-        """Pairs (point index, cell index) with the cell centre within ``radius`` of the point."""
+        """Pairs (point index, cell index) with the cell centre within ``radius`` of the point.
+
+        Only the window of columns/rows whose centres can lie within the radius is examined,
+        floor(2 r / d) + 1 per axis, so the work is O(points * (2r/d)^2) and fully vectorised.
+        """
         pts = np.asarray(points, float).reshape(-1, 2)
-        k = int(np.ceil(radius / self.cell)) + 1
-        off = np.arange(-k, k + 1)
-        ix0 = np.floor(pts[:, 0] / self.cell).astype(int)
-        iy0 = np.floor(pts[:, 1] / self.cell).astype(int)
-        ix = ix0[:, None, None] + off[None, None, :]
-        iy = iy0[:, None, None] + off[None, :, None]
+        r2 = radius * radius + 1e-12
+        kx, ky = int(2 * radius / self.dx) + 2, int(2 * radius / self.dy) + 2
+        ix = np.ceil((pts[:, 0] - radius) / self.dx - 0.5).astype(int)[:, None, None]
+        iy = np.ceil((pts[:, 1] - radius) / self.dy - 0.5).astype(int)[:, None, None]
+        ix = ix + np.arange(kx)[None, None, :]
+        iy = iy + np.arange(ky)[None, :, None]
         ix, iy = np.broadcast_arrays(ix, iy)
-        ok = (ix >= 0) & (ix < self.nx) & (iy >= 0) & (iy < self.ny)
-        cx = np.minimum((ix + 0.5) * self.cell, self.width)
-        cy = np.minimum((iy + 0.5) * self.cell, self.height)
-        d2 = (cx - pts[:, 0, None, None]) ** 2 + (cy - pts[:, 1, None, None]) ** 2
-        ok &= d2 <= radius * radius + 1e-12
+        d2 = ((ix + 0.5) * self.dx - pts[:, 0, None, None]) ** 2
+        d2 = d2 + ((iy + 0.5) * self.dy - pts[:, 1, None, None]) ** 2
+        ok = (d2 <= r2) & (ix >= 0) & (ix < self.nx) & (iy >= 0) & (iy < self.ny)
         pi = np.broadcast_to(np.arange(len(pts))[:, None, None], ok.shape)[ok]
         return pi, (iy * self.nx + ix)[ok]
 
@@ -81,15 +96,40 @@ class Motion:
             pos += vel * dt
         self._reflect(pos, vel)
 
+    def paths(self, pos: Array, vel: Array, offsets: Array, rng: np.random.Generator) -> Array:
+        """(len(offsets), n, 2) positions at increasing time offsets, one draw, no time loop.
+
+        The free motion (cumulated increments) is folded into R: for symmetric noise the folded
+        free path has the law of the path reflected at every step (eq 2 holds by construction).
+        """
+        dt = np.diff(np.concatenate([[0.0], np.asarray(offsets, float)]))
+        free = np.broadcast_to(pos, (len(dt), *pos.shape)).copy()
+        if self.kind == "random_walk" and self.noise > 0:
+            free += np.cumsum(
+                rng.normal(0.0, 1.0, free.shape) * (self.noise * np.sqrt(dt))[:, None, None], axis=0
+            )
+        elif self.kind == "ncv":
+            v = np.broadcast_to(vel, free.shape).copy()
+            if self.noise > 0:
+                v = v + np.cumsum(
+                    rng.normal(0.0, 1.0, free.shape) * (self.noise * np.sqrt(dt))[:, None, None],
+                    axis=0,
+                )
+            free += np.cumsum(v * dt[:, None, None], axis=0)
+        return np.stack([_fold(free[..., 0], self.width), _fold(free[..., 1], self.height)], -1)
+
     def _reflect(self, pos: Array, vel: Array) -> None:
-        # Mirror at the walls of R (containment, eq 2); a velocity that crossed flips sign.
+        # Mirror at the walls of R (containment, eq 2); a velocity flips with each crossing.
         for axis, hi in ((0, self.width), (1, self.height)):
-            p = pos[:, axis]
-            low, high = p < 0, p > hi
-            p[low] = -p[low]
-            p[high] = 2 * hi - p[high]
-            vel[low | high, axis] *= -1
-            np.clip(p, 0.0, hi, out=p)
+            flips = np.floor(pos[:, axis] / hi).astype(int) % 2 == 1
+            vel[flips, axis] *= -1
+            pos[:, axis] = _fold(pos[:, axis], hi)
+
+
+def _fold(x: Array, hi: float) -> Array:
+    """Reflect coordinates into [0, hi] (any number of bounces)."""
+    y = np.mod(x, 2 * hi)
+    return np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
 
 
 @dataclass
@@ -130,8 +170,16 @@ class Belief:
             t_l.append(np.full(c.particles, j))
         pos = np.concatenate(pos_l) if pos_l else np.zeros((0, 2))
         vel = _initial_velocity(len(pos), sc.target.speed_km_s, rng)
-        b = cls(grid, w_grid, pos, vel, np.concatenate(w_l) if w_l else np.zeros(0),
-                np.concatenate(t_l).astype(int) if t_l else np.zeros(0, int), motion, n)
+        b = cls(
+            grid,
+            w_grid,
+            pos,
+            vel,
+            np.concatenate(w_l) if w_l else np.zeros(0),
+            np.concatenate(t_l).astype(int) if t_l else np.zeros(0, int),
+            motion,
+            n,
+        )
         motion._reflect(b.pos, b.vel)
         return b
 
@@ -151,15 +199,7 @@ class Belief:
 
     def predict(self, offsets: Array, rng: np.random.Generator) -> Array:
         """(n_epochs, n_p, 2) particle positions at the given time offsets (one fixed draw)."""
-        pos, vel = self.pos.copy(), self.vel.copy()
-        out = np.empty((len(offsets), len(pos), 2))
-        t = 0.0
-        for e, te in enumerate(offsets):
-            if te > t:
-                self.motion.step(pos, vel, float(te - t), rng)
-                t = float(te)
-            out[e] = pos
-        return out
+        return self.motion.paths(self.pos, self.vel, offsets, rng)
 
     def nondetect_factors(self, aims: Array, p_d: Array, r_fov: float) -> tuple[Array, Array]:
         """Per-element products of (1 - P_D) over the looks (eqs 7, 9)."""
@@ -186,8 +226,9 @@ class Belief:
             self.nondetect *= after / before
         self._normalise()
 
-    def update_detection(self, aim: Array, p_d: float, r_fov: float,
-                         rng: np.random.Generator, n_new: int = 300) -> None:
+    def update_detection(
+        self, aim: Array, p_d: float, r_fov: float, rng: np.random.Generator, n_new: int = 300
+    ) -> None:
         """A detection in FOV(aim): Bayes update, then the detected mass becomes a track (2.3).
 
         With no false alarms the target is inside the FOV: weights outside drop to zero, grid
@@ -203,8 +244,9 @@ class Belief:
             rad = r_fov * np.sqrt(rng.random(n_new))
             ang = rng.random(n_new) * 2 * np.pi
             newp = aim + np.column_stack([rad * np.cos(ang), rad * np.sin(ang)])
-            newv = _initial_velocity(n_new, float(np.linalg.norm(self.vel[0])) if len(self.vel)
-                                     else 0.0, rng)
+            newv = _initial_velocity(
+                n_new, float(np.linalg.norm(self.vel[0])) if len(self.vel) else 0.0, rng
+            )
             tid = int(self.track.max()) + 1 if len(self.track) else 0
             self.pos = np.concatenate([self.pos, newp])
             self.vel = np.concatenate([self.vel, newv])
@@ -226,8 +268,10 @@ class Belief:
 
     def points(self) -> tuple[Array, Array]:
         """All element positions and weights (cells then particles), for graph pruning."""
-        return (np.concatenate([self.centres, self.pos]),
-                np.concatenate([self.w_grid, self.w_part]))
+        return (
+            np.concatenate([self.centres, self.pos]),
+            np.concatenate([self.w_grid, self.w_part]),
+        )
 
 
 def _initial_velocity(n: int, speed: float, rng: np.random.Generator) -> Array:

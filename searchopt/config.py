@@ -53,7 +53,9 @@ class SensorConfig(_Model):
     @model_validator(mode="after")
     def _fov_inside_for(self) -> SensorConfig:
         if self.fov_diameter_km > self.for_diameter_km:
-            raise ValueError("fov_diameter_km must not exceed for_diameter_km (FOV lies inside FOR)")
+            raise ValueError(
+                "fov_diameter_km must not exceed for_diameter_km (FOV lies inside FOR)"
+            )
         return self
 
 

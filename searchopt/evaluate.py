@@ -5,7 +5,7 @@ any planner's candidate tables, so every planner's plan, heuristic or exact, is 
 same independent rule. The team value of the looks S_team, conditioned on the fixed looks S_0
 of agents not planning now (eq 15), is
 
-    r = sum_i w_i * prod_{q in S_0 covering i} (1 - P_D(q)) * (1 - prod_{q in S_team covering i} (1 - P_D(q)))
+    r = sum_i w_i * prod_{S_0 covering i} (1 - P_D) * (1 - prod_{S_team covering i} (1 - P_D))
 
 which equals the sum over agents 1..M of their sequential rewards (16). Objective "reward" is r;
 "rate" is r divided by the agents' total planned flight time (eq 18 for one agent).
@@ -49,8 +49,9 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
             errs.append(f"agents[{a}].path {list(ap.path)} is not a candidate path")
             continue
         if len(ap.aims) != len(route.epochs):
-            errs.append(f"agents[{a}].aims has {len(ap.aims)} entries, route has "
-                        f"{len(route.epochs)} epochs")
+            errs.append(
+                f"agents[{a}].aims has {len(ap.aims)} entries, route has {len(route.epochs)} epochs"
+            )
             continue
         last = problem.agents[a].last_aim
         last_e = -1
@@ -60,8 +61,10 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
             e = int(route.epochs[k])
             if np.hypot(*(np.subtract(q, route.uav[k]))) > s.r_for + TOL:
                 errs.append(f"agents[{a}].aims[{k}] lies outside the FOR at epoch {e}")
-            if not (-TOL <= q[0] <= problem.grid.width + TOL
-                    and -TOL <= q[1] <= problem.grid.height + TOL):
+            if not (
+                -TOL <= q[0] <= problem.grid.width + TOL
+                and -TOL <= q[1] <= problem.grid.height + TOL
+            ):
                 errs.append(f"agents[{a}].aims[{k}] lies outside the region")
             if s.slew_km is not None and last is not None:
                 if np.hypot(*(np.subtract(q, last))) > s.slew_km * (e - last_e) + TOL:
@@ -95,7 +98,7 @@ def log_nondetect(problem: HorizonProblem, epochs: Array, aims: Array, pd: Array
         if int(epochs.max()) >= problem.n_epochs:
             raise PlanError(f"epoch {int(epochs.max())} has no predicted particle positions")
         d2 = ((problem.part_pos[epochs] - aims[:, None, :]) ** 2).sum(-1)
-        r2 = problem.sensor.r_fov ** 2
+        r2 = problem.sensor.r_fov**2
         out[nc:] = np.where(d2 <= r2 + 1e-12, lg[:, None], 0.0).sum(0)
     return out
 
@@ -114,9 +117,10 @@ def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
     """Team value of ``plan``: eq (16) summed over agents; raises PlanError if infeasible."""
     errs = check_plan(problem, plan)
     if errs:
-        raise PlanError("; ".join(errs[:3]) + (f" (+{len(errs) - 3} more)" if len(errs) > 3
-                                                else ""))
-    w = element_weights(problem)
+        raise PlanError(
+            "; ".join(errs[:3]) + (f" (+{len(errs) - 3} more)" if len(errs) > 3 else "")
+        )
+    w = problem.weights
     acc = np.zeros_like(w)
     rewards = []
     before = 0.0

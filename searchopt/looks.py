@@ -9,14 +9,13 @@ single ``np.add.reduceat`` over the remaining undetected mass.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-from .evaluate import element_weights
-from .problem import HorizonProblem, _along
+from .problem import HorizonProblem
 
 Array = np.ndarray
 
@@ -64,37 +63,102 @@ class LookTable:
         """Update (12): the mass covered by task c is multiplied by 1 - P_D."""
         u[self.covered(c)] *= 1.0 - self.cand_pd[c]
 
-    @cached_property
-    def for_elements(self) -> tuple[tuple[Array, ...], ...]:
-        """[agent][node] -> elements within the FOR of some epoch of the node (FOR(P), eq 17)."""
-        pr = self.problem
-        r_for = pr.sensor.r_for
-        trees = _particle_trees(pr)
-        out = []
-        for a in range(pr.n_agents):
-            per_node = []
-            for slots in self.node_slots[a]:
-                if len(slots) == 0:
-                    per_node.append(np.zeros(0, int))
-                    continue
-                _, cells = pr.grid.cells_within(self.slot_uav[slots], r_for)
-                parts = [cells]
-                for s in slots:
-                    e = int(self.slot_epoch[s])
-                    if e in trees:
-                        idx, tree = trees[e]
-                        hit = tree.query_ball_point(self.slot_uav[s], r_for)
-                        parts.append(pr.n_cells + idx[hit])
-                per_node.append(np.unique(np.concatenate(parts)).astype(int))
-            out.append(tuple(per_node))
-        return tuple(out)
 
+def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
+    """[node] -> elements inside FOR(P) of agent a's stretch of route at that node (eq 17).
 
-def _particle_trees(pr: HorizonProblem) -> dict[int, tuple[Array, cKDTree]]:
+    FOR(P) is the union of the FOR discs over every point of the flown curve (2.5), evaluated,
+    as the paper says, on the current positions x(k) (epoch 0). Segments are cut into pieces no
+    longer than r_for, so a disc of radius 1.5 r_for about a piece's midpoint holds every point
+    within r_for of the piece; those candidates are then tested with the exact segment distance.
+    """
+    r = pr.sensor.r_for
+    pts = pr.cell_centres
     live = np.flatnonzero(pr.part_w > 0)
-    if len(live) == 0:
-        return {}
-    return {e: (live, cKDTree(pr.part_pos[e, live])) for e in range(pr.n_epochs)}
+    if len(live) and pr.n_epochs:
+        pts = np.concatenate([pts, pr.part_pos[0, live]])
+    elem = np.concatenate([np.arange(pr.n_cells), pr.n_cells + live])
+    start = [np.asarray(pr.agents[a].position, float)]
+    start += [pr.graph.positions[v] for v in pr.agents[a].committed]
+    seg_a, seg_b, seg_node = [], [], []
+    for n, node in enumerate(pr.nodes(a)):
+        if node.parent < 0:
+            poly = np.asarray(start)
+        else:
+            prev = node.prefix[-2] if len(node.prefix) > 1 else pr.agents[a].committed[-1]
+            poly = pr.graph.positions[[prev, node.prefix[-1]]]
+        if len(poly) == 1:
+            poly = np.vstack([poly, poly])
+        for p, q in zip(poly[:-1], poly[1:], strict=True):
+            k = max(1, int(np.ceil(np.linalg.norm(q - p) / r)))
+            f = np.arange(k + 1) / k
+            cut = p + f[:, None] * (q - p)
+            seg_a.append(cut[:-1])
+            seg_b.append(cut[1:])
+            seg_node.append(np.full(k, n))
+    sa, sb, sn = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(seg_node)
+    qi, pj = disc_join((sa + sb) / 2, np.zeros(len(sa), int), pts, np.zeros(len(pts), int), 1.5 * r)
+    d = sb[qi] - sa[qi]
+    t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
+    near = ((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1) <= r * r + 1e-12
+    node_of, el = sn[qi[near]], elem[pj[near]]
+    return tuple(np.unique(el[node_of == n]) for n in range(len(pr.nodes(a))))
+
+
+def disc_join(q: Array, qg: Array, p: Array, pg: Array, radius: float) -> tuple[Array, Array]:
+    """All pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j, vectorised.
+
+    Points are binned into squares of side ``radius`` keyed by group, so a disc reaches at most
+    3 x 3 bins; only those pairs are compared exactly. Points of p outside the (grown) bounding
+    box of q are dropped first.
+    """
+    if len(q) == 0 or len(p) == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    lo_q, hi_q = q.min(0) - radius, q.max(0) + radius
+    cand = np.flatnonzero(np.all((p >= lo_q) & (p <= hi_q), axis=1))
+    if len(cand) == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    b = max(radius, 1e-9)
+    origin = lo_q - b
+    nb = (np.ceil((hi_q - origin) / b) + 2).astype(int)
+    pb = ((p[cand] - origin) / b).astype(int)
+    # groups are small non-negative ints (epochs): key = (group, bin row, bin column)
+    key = (pg[cand] * nb[1] + pb[:, 1]) * nb[0] + pb[:, 0]
+    order = np.argsort(key, kind="stable")
+    skey = key[order]
+    qb = ((q - origin) / b).astype(int)
+    rows, cols = [], []
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            k = (qg * nb[1] + qb[:, 1] + dy) * nb[0] + qb[:, 0] + dx
+            lo = np.searchsorted(skey, k, "left")
+            cnt = np.searchsorted(skey, k, "right") - lo
+            tot = int(cnt.sum())
+            if tot == 0:
+                continue
+            off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
+            rows.append(np.repeat(np.arange(len(q)), cnt))
+            cols.append(cand[order[np.arange(tot) + off]])
+    if not rows:
+        return np.zeros(0, int), np.zeros(0, int)
+    i, j = np.concatenate(rows), np.concatenate(cols)
+    keep = ((p[j] - q[i]) ** 2).sum(1) <= radius * radius + 1e-12
+    return i[keep], j[keep]
+
+
+def _particle_pairs(
+    pr: HorizonProblem, epochs: Array, points: Array, radius: float
+) -> tuple[Array, Array]:
+    """Pairs (point index, particle element id): the particle lies within ``radius`` of the
+    point at the point's epoch (the particles' predicted positions, one fixed draw)."""
+    live = np.flatnonzero(pr.part_w > 0)
+    if len(live) == 0 or len(points) == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    ep_used = np.unique(epochs)
+    pos = pr.part_pos[ep_used][:, live].reshape(-1, 2)
+    grp = np.repeat(ep_used, len(live))
+    i, j = disc_join(points, epochs, pos, grp, radius)
+    return i, pr.n_cells + live[j % len(live)]
 
 
 def cloud_centres(pr: HorizonProblem) -> Array:
@@ -111,23 +175,29 @@ def cloud_centres(pr: HorizonProblem) -> Array:
     return out
 
 
-def build_looks(pr: HorizonProblem) -> LookTable:
-    """Enumerate slots and candidate tasks, and compute their coverage."""
+def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None) -> LookTable:
+    """Enumerate slots and candidate tasks, and compute their coverage.
+
+    ``only`` restricts the slots to some route-tree nodes per agent (the decoupled planner needs
+    the tasks of its chosen path only); the other nodes get no slots.
+    """
     if pr.required_epochs > pr.n_epochs:
         raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
-    sa, sn, se, su, node_slots = [], [], [], [], []
+    sa: list[int] = []
+    sn: list[int] = []
+    se: list[int] = []
+    su: list[list[float]] = []
+    node_slots = []
     for a in range(pr.n_agents):
         nodes, _ = pr.trees[a]
         per_node = []
-        pts = [np.asarray(pr.agents[a].position, float)]
-        pts += [pr.graph.positions[v] for v in pr.agents[a].committed]
         for n, node in enumerate(nodes):
             ep = np.asarray(node.epochs, int)
-            chain = _chain_points(pr, a, n, pts)
-            uav = _along(chain, ep * pr.step_km)
+            if only is not None and n not in only.get(a, ()):
+                ep = ep[:0]
             per_node.append(np.arange(len(se), len(se) + len(ep)))
             se.extend(ep.tolist())
-            su.extend(uav.tolist() if len(ep) else [])
+            su.extend(node.uav[: len(ep)].tolist())
             sa.extend([a] * len(ep))
             sn.extend([n] * len(ep))
         node_slots.append(tuple(per_node))
@@ -149,25 +219,10 @@ def build_looks(pr: HorizonProblem) -> LookTable:
     aims = np.concatenate(cand_aim)
     # coverage: cells within r_fov of the aim, particles within r_fov at the slot's epoch
     li, cj = pr.grid.cells_within(aims, s.r_fov)
-    rows, cols = [li], [cj]
-    trees = _particle_trees(pr)
-    if trees:
-        r2 = s.r_fov**2 + 1e-12
-        ep_of = slot_epoch[cs]
-        for e in np.unique(ep_of):
-            idx, tree = trees[int(e)]
-            ks = np.flatnonzero(ep_of == e)
-            hits = tree.query_ball_point(aims[ks], s.r_fov + 1e-6)
-            lens = np.fromiter((len(h) for h in hits), int, len(hits))
-            if lens.sum() == 0:
-                continue
-            pk = idx[np.concatenate([np.asarray(h, int) for h in hits if h])]
-            kk = np.repeat(ks, lens)
-            keep = ((pr.part_pos[int(e), pk] - aims[kk]) ** 2).sum(-1) <= r2
-            rows.append(kk[keep])
-            cols.append(pr.n_cells + pk[keep])
+    pi, pj = _particle_pairs(pr, slot_epoch[cs], aims, s.r_fov)
+    rows, cols = [li, pi], [cj, pj]
     rows_a, cols_a = np.concatenate(rows), np.concatenate(cols)
-    w = element_weights(pr)
+    w = pr.weights
     # drop tasks covering no weight, then sort by slot
     val = np.bincount(rows_a, weights=w[cols_a], minlength=len(cs))
     good = np.flatnonzero(val > 0)
@@ -181,12 +236,17 @@ def build_looks(pr: HorizonProblem) -> LookTable:
     cov_ptr = np.concatenate([[0], np.cumsum(np.bincount(r_new, minlength=len(order)))])
     slot_ptr = np.concatenate([[0], np.cumsum(np.bincount(cs[order], minlength=len(se)))])
     pd = s.p_d(slot_uav[cs[order]], aims[order])
-    return LookTable(pr, np.asarray(sa, int), np.asarray(sn, int), slot_epoch, slot_uav,
-                     slot_ptr, aims[order], np.asarray(pd, float), cov_ptr, c_new.astype(int), w,
-                     tuple(node_slots))
-
-
-def _chain_points(pr: HorizonProblem, a: int, n: int, pts: list[Array]) -> list[Array]:
-    """Polyline of agent a through the committed route and node n's prefix."""
-    prefix = pr.nodes(a)[n].prefix
-    return pts + [pr.graph.positions[v] for v in prefix]
+    return LookTable(
+        pr,
+        np.asarray(sa, int),
+        np.asarray(sn, int),
+        slot_epoch,
+        slot_uav,
+        slot_ptr,
+        aims[order],
+        np.asarray(pd, float),
+        cov_ptr,
+        c_new.astype(int),
+        w,
+        tuple(node_slots),
+    )

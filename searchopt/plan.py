@@ -25,10 +25,15 @@ class Plan:
 
     def to_dict(self) -> dict[str, Any]:
         return {
-            "format": "searchopt.plan", "version": FORMAT_VERSION,
-            "agents": [{"path": list(ap.path),
-                        "aims": [None if q is None else [float(q[0]), float(q[1])]
-                                 for q in ap.aims]} for ap in self.agents],
+            "format": "searchopt.plan",
+            "version": FORMAT_VERSION,
+            "agents": [
+                {
+                    "path": list(ap.path),
+                    "aims": [None if q is None else [float(q[0]), float(q[1])] for q in ap.aims],
+                }
+                for ap in self.agents
+            ],
         }
 
     @classmethod

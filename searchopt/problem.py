@@ -58,7 +58,7 @@ class AgentState:
     last_aim: tuple[float, float] | None = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class RouteNode:
     """A node of an agent's route tree: the committed route (root) or one prefix of a path."""
 
@@ -67,9 +67,10 @@ class RouteNode:
     epochs: tuple[int, ...]
     start_km: float
     end_km: float
+    uav: Array  # (len(epochs), 2) UAV positions at the node's epochs
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Route:
     """One candidate path P of an agent with the measurement epochs along its whole route."""
 
@@ -128,6 +129,13 @@ class HorizonProblem:
         return self.grid.centres()
 
     @cached_property
+    def weights(self) -> Array:
+        """Element weights (cells, then particles) conditioned on the fixed looks (eq 15)."""
+        from .evaluate import element_weights
+
+        return element_weights(self)
+
+    @cached_property
     def step_km(self) -> float:
         """Ground distance flown per measurement period."""
         return self.speed * self.sensor.period
@@ -144,7 +152,8 @@ class HorizonProblem:
         paths: list[tuple[int, ...]] = [(ag.committed[-1],)]
         prevs: list[int | None] = [prev]
         for _ in range(self.horizon):
-            nxt, nprev = [], []
+            nxt: list[tuple[int, ...]] = []
+            nprev: list[int | None] = []
             for p, pv in zip(paths, prevs, strict=True):
                 nb = [int(u) for u in self.graph.neighbors(p[-1])]
                 fwd = [u for u in nb if u != pv] or nb
@@ -187,7 +196,8 @@ class HorizonProblem:
             first = int(np.ceil(s / step - 1e-9))
             return tuple(k for k in range(first, int(np.ceil(e / step - 1e-9))) if k * step < e)
 
-        nodes.append(RouteNode(-1, (), epochs_in(0.0, lc), 0.0, lc))
+        ep0 = epochs_in(0.0, lc)
+        nodes.append(RouteNode(-1, (), ep0, 0.0, lc, _along(pts, np.asarray(ep0) * step)))
         index[()] = 0
         routes: list[Route] = []
         pos = self.graph.positions
@@ -195,15 +205,19 @@ class HorizonProblem:
             chain, start = [0], lc
             for j in range(1, len(path)):
                 pre = path[1 : j + 1]
-                end = start + float(np.linalg.norm(pos[path[j]] - pos[path[j - 1]]))
+                p, q = pos[path[j - 1]], pos[path[j]]
+                end = start + float(np.linalg.norm(q - p))
                 if pre not in index:
                     index[pre] = len(nodes)
-                    nodes.append(RouteNode(index[path[1:j]], pre, epochs_in(start, end), start, end))
+                    ep = epochs_in(start, end)
+                    f = (np.asarray(ep) * step - start) / max(end - start, 1e-12)
+                    uav = p + f[:, None] * (q - p) if ep else np.zeros((0, 2))
+                    nodes.append(RouteNode(index[path[1:j]], pre, ep, start, end, uav))
                 chain.append(index[pre])
                 start = end
-            ep = np.array([e for n in chain for e in nodes[n].epochs], dtype=int)
-            full = pts + [pos[v] for v in path[1:]]
-            routes.append(Route(tuple(path), tuple(chain), ep, _along(full, ep * step), start))
+            ep_all = np.array([e for n in chain for e in nodes[n].epochs], dtype=int)
+            uav_all = np.concatenate([nodes[n].uav for n in chain]).reshape(-1, 2)
+            routes.append(Route(tuple(path), tuple(chain), ep_all, uav_all, start))
         return tuple(nodes), tuple(routes)
 
     def flight_time(self, a: int, path: tuple[int, ...]) -> float:
@@ -212,38 +226,73 @@ class HorizonProblem:
 
     @cached_property
     def required_epochs(self) -> int:
-        return max(int(r.epochs.max()) + 1 for a in range(self.n_agents)
-                   for r in self.routes(a) if len(r.epochs))
+        return max(
+            int(r.epochs.max()) + 1
+            for a in range(self.n_agents)
+            for r in self.routes(a)
+            if len(r.epochs)
+        )
 
     # ---- JSON ------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         s = self.sensor
         return {
-            "format": "searchopt.horizon-problem", "version": FORMAT_VERSION,
-            "meta": self.meta, "t0_s": self.t0,
-            "grid": {"width_km": self.grid.width, "height_km": self.grid.height,
-                     "cell_km": self.grid.cell},
-            "sensor": {"r_fov_km": s.r_fov, "r_for_km": s.r_for, "p_detect": s.p_detect,
-                       "range_falloff": s.range_falloff, "period_s": s.period,
-                       "slew_km": s.slew_km},
-            "speed_km_s": self.speed, "horizon": self.horizon, "objective": self.objective,
+            "format": "searchopt.horizon-problem",
+            "version": FORMAT_VERSION,
+            "meta": self.meta,
+            "t0_s": self.t0,
+            "grid": {
+                "width_km": self.grid.width,
+                "height_km": self.grid.height,
+                "cell_km": self.grid.cell,
+            },
+            "sensor": {
+                "r_fov_km": s.r_fov,
+                "r_for_km": s.r_for,
+                "p_detect": s.p_detect,
+                "range_falloff": s.range_falloff,
+                "period_s": s.period,
+                "slew_km": s.slew_km,
+            },
+            "speed_km_s": self.speed,
+            "horizon": self.horizon,
+            "objective": self.objective,
             "graph": self.graph.to_dict(),
-            "agents": [{"position": list(ag.position), "committed": list(ag.committed),
-                        "previous": ag.previous,
-                        "last_aim": None if ag.last_aim is None else list(ag.last_aim)}
-                       for ag in self.agents],
-            "cells": {"index": np.flatnonzero(self.cell_w).tolist(),
-                      "weight": self.cell_w[self.cell_w != 0].tolist()},
-            "particles": {"weight": self.part_w.tolist(), "track": self.part_track.tolist(),
-                          "position": np.round(self.part_pos, 9).tolist()},
-            "fixed_looks": {"epoch": self.fixed_epoch.tolist(), "aim": self.fixed_aim.tolist(),
-                            "p_d": self.fixed_pd.tolist()},
-            "derived": {"candidate_paths": [[list(r.path) for r in self.routes(a)]
-                                            for a in range(self.n_agents)],
-                        "route_epochs": [[r.epochs.tolist() for r in self.routes(a)]
-                                         for a in range(self.n_agents)],
-                        "route_uav": [[np.round(r.uav, 9).tolist() for r in self.routes(a)]
-                                      for a in range(self.n_agents)]},
+            "agents": [
+                {
+                    "position": list(ag.position),
+                    "committed": list(ag.committed),
+                    "previous": ag.previous,
+                    "last_aim": None if ag.last_aim is None else list(ag.last_aim),
+                }
+                for ag in self.agents
+            ],
+            "cells": {
+                "index": np.flatnonzero(self.cell_w).tolist(),
+                "weight": self.cell_w[self.cell_w != 0].tolist(),
+            },
+            "particles": {
+                "weight": self.part_w.tolist(),
+                "track": self.part_track.tolist(),
+                "position": np.round(self.part_pos, 9).tolist(),
+            },
+            "fixed_looks": {
+                "epoch": self.fixed_epoch.tolist(),
+                "aim": self.fixed_aim.tolist(),
+                "p_d": self.fixed_pd.tolist(),
+            },
+            "derived": {
+                "candidate_paths": [
+                    [list(r.path) for r in self.routes(a)] for a in range(self.n_agents)
+                ],
+                "route_epochs": [
+                    [r.epochs.tolist() for r in self.routes(a)] for a in range(self.n_agents)
+                ],
+                "route_uav": [
+                    [np.round(r.uav, 9).tolist() for r in self.routes(a)]
+                    for a in range(self.n_agents)
+                ],
+            },
         }
 
     @classmethod
@@ -262,21 +311,36 @@ class HorizonProblem:
         fl = d.get("fixed_looks", {"epoch": [], "aim": [], "p_d": []})
         return cls(
             grid=grid,
-            sensor=SensorModel(float(s["r_fov_km"]), float(s["r_for_km"]), float(s["p_detect"]),
-                               float(s.get("range_falloff", 0.0)), float(s["period_s"]),
-                               None if s.get("slew_km") is None else float(s["slew_km"])),
-            speed=float(d["speed_km_s"]), horizon=int(d["horizon"]), objective=d["objective"],
+            sensor=SensorModel(
+                float(s["r_fov_km"]),
+                float(s["r_for_km"]),
+                float(s["p_detect"]),
+                float(s.get("range_falloff", 0.0)),
+                float(s["period_s"]),
+                None if s.get("slew_km") is None else float(s["slew_km"]),
+            ),
+            speed=float(d["speed_km_s"]),
+            horizon=int(d["horizon"]),
+            objective=d["objective"],
             graph=Graph.from_dict(d["graph"]),
-            agents=tuple(AgentState(tuple(ag["position"]), tuple(int(v) for v in ag["committed"]),
-                                    ag.get("previous"),
-                                    None if ag.get("last_aim") is None else tuple(ag["last_aim"]))
-                         for ag in d["agents"]),
-            cell_w=cell_w, part_w=pw, part_pos=pp,
+            agents=tuple(
+                AgentState(
+                    tuple(ag["position"]),
+                    tuple(int(v) for v in ag["committed"]),
+                    ag.get("previous"),
+                    None if ag.get("last_aim") is None else tuple(ag["last_aim"]),
+                )
+                for ag in d["agents"]
+            ),
+            cell_w=cell_w,
+            part_w=pw,
+            part_pos=pp,
             part_track=np.asarray(p["track"], int),
             fixed_epoch=np.asarray(fl["epoch"], int),
             fixed_aim=np.asarray(fl["aim"], float).reshape(-1, 2),
             fixed_pd=np.asarray(fl["p_d"], float),
-            t0=float(d.get("t0_s", 0.0)), meta=dict(d.get("meta", {})),
+            t0=float(d.get("t0_s", 0.0)),
+            meta=dict(d.get("meta", {})),
         )
 
     def save(self, path: str | Path) -> None:

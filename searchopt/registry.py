@@ -40,7 +40,7 @@ class SolverSpec:
 
     def load(self) -> Callable[[HorizonProblem, Budget], SolveResult]:
         mod, fn = self.target.split(":")
-        return getattr(importlib.import_module(mod), fn)  # type: ignore[no-any-return]
+        return getattr(importlib.import_module(mod), fn)
 
     def solve(self, problem: HorizonProblem, budget: Budget | None = None) -> SolveResult:
         return self.load()(problem, budget or Budget())
@@ -69,24 +69,76 @@ def planner_names() -> list[str]:
 
 
 _H = "searchopt.planners.entry"
-register(SolverSpec("decoupled", f"{_H}:decoupled", False,
-                    "GBMPS method 1: paths scored by FOR(P) (eq 17), schedule afterwards"))
-register(SolverSpec("coupled", f"{_H}:coupled", False,
-                    "GBMPS method 2: paths scored by an optimised schedule (eq 16)"))
-register(SolverSpec("static-lattice", f"{_H}:decoupled", False,
-                    "decoupled GBMPS on a static square lattice (Table 2 baseline)",
-                    graph="static", in_solve=False))
-register(SolverSpec("sequential-exact", "searchopt.models.sequential:solve", True,
-                    "each agent's subproblem solved exactly (MILP) in order 1..M (eq 15)",
-                    backend="highspy"))
-register(SolverSpec("milp", "searchopt.models.milp:solve", True,
-                    "joint MILP of all agents (Pyomo; HiGHS by default)", backend="pyomo"))
-register(SolverSpec("cpsat", "searchopt.models.cpsat:solve", True,
-                    "joint CP-SAT model of all agents (OR-Tools), integer-scaled rewards",
-                    backend="ortools"))
-register(SolverSpec("exact-milp", "searchopt.models.milp:solve", True,
-                    "receding-horizon planner solving the joint MILP at every replan",
-                    backend="pyomo", in_solve=False))
-register(SolverSpec("exact-cpsat", "searchopt.models.cpsat:solve", True,
-                    "receding-horizon planner solving the joint CP-SAT model at every replan",
-                    backend="ortools", in_solve=False))
+register(
+    SolverSpec(
+        "decoupled",
+        f"{_H}:decoupled",
+        False,
+        "GBMPS method 1: paths scored by FOR(P) (eq 17), schedule afterwards",
+    )
+)
+register(
+    SolverSpec(
+        "coupled",
+        f"{_H}:coupled",
+        False,
+        "GBMPS method 2: paths scored by an optimised schedule (eq 16)",
+    )
+)
+register(
+    SolverSpec(
+        "static-lattice",
+        f"{_H}:decoupled",
+        False,
+        "decoupled GBMPS on a static square lattice (Table 2 baseline)",
+        graph="static",
+        in_solve=False,
+    )
+)
+register(
+    SolverSpec(
+        "sequential-exact",
+        "searchopt.models.sequential:solve",
+        True,
+        "each agent's subproblem solved exactly (MILP) in order 1..M (eq 15)",
+        backend="highspy",
+    )
+)
+register(
+    SolverSpec(
+        "milp",
+        "searchopt.models.milp:solve",
+        True,
+        "joint MILP of all agents (Pyomo; HiGHS by default)",
+        backend="pyomo",
+    )
+)
+register(
+    SolverSpec(
+        "cpsat",
+        "searchopt.models.cpsat:solve",
+        True,
+        "joint CP-SAT model of all agents (OR-Tools), integer-scaled rewards",
+        backend="ortools",
+    )
+)
+register(
+    SolverSpec(
+        "exact-milp",
+        "searchopt.models.milp:solve",
+        True,
+        "receding-horizon planner solving the joint MILP at every replan",
+        backend="pyomo",
+        in_solve=False,
+    )
+)
+register(
+    SolverSpec(
+        "exact-cpsat",
+        "searchopt.models.cpsat:solve",
+        True,
+        "receding-horizon planner solving the joint CP-SAT model at every replan",
+        backend="ortools",
+        in_solve=False,
+    )
+)

@@ -42,6 +42,14 @@ class SolveResult:
         return self.build_s + self.solve_s
 
     def summary(self) -> dict[str, Any]:
-        return {"solver": self.solver, "status": self.status, "objective": self.objective,
-                "bound": self.bound, "gap": self.gap, "build_s": self.build_s,
-                "solve_s": self.solve_s, "wall_s": self.wall_s, **self.info}
+        return {
+            "solver": self.solver,
+            "status": self.status,
+            "objective": self.objective,
+            "bound": self.bound,
+            "gap": self.gap,
+            "build_s": self.build_s,
+            "solve_s": self.solve_s,
+            "wall_s": self.wall_s,
+            **self.info,
+        }

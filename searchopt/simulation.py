@@ -58,8 +58,14 @@ def base_graph(sc: Scenario, kind: str) -> Graph:
 
 
 class Simulator:
-    def __init__(self, sc: Scenario, planner: str | None = None, agents: int | None = None,
-                 seed: int | None = None, budget: Budget | None = None) -> None:
+    def __init__(
+        self,
+        sc: Scenario,
+        planner: str | None = None,
+        agents: int | None = None,
+        seed: int | None = None,
+        budget: Budget | None = None,
+    ) -> None:
         self.sc = sc
         self.spec = get(planner or sc.planner.name)
         self.budget = budget or Budget()
@@ -79,14 +85,20 @@ class Simulator:
         self.k = 0
         self.replans = 0
         self.replan_ms: list[float] = []
+        self.timing: list[dict[str, float]] = []
         self.t_detect: float | None = None
         self.cdp: list[tuple[float, float]] = [(0.0, 0.0)]
         self.looks: list[tuple[int, int, tuple[float, float]]] = []
         starts = [np.asarray(sc.uav.starts[j % len(sc.uav.starts)], float) for j in range(self.m)]
         self.agents = []
         for p in starts:
-            v = int(np.argmin(np.where(self.base.active,
-                                       np.linalg.norm(self.base.positions - p, axis=1), np.inf)))
+            v = int(
+                np.argmin(
+                    np.where(
+                        self.base.active, np.linalg.norm(self.base.positions - p, axis=1), np.inf
+                    )
+                )
+            )
             self.agents.append(Agent(self.base.positions[v].copy(), [v]))
         self._regenerate()
         self._replan(list(range(self.m)))
@@ -112,16 +124,22 @@ class Simulator:
         # never prune a vertex some agent has committed to or still plans to fly through
         keep = sorted({v for ag in self.agents for v in ag.committed + ag.route_v})
         mass = vertex_mass(self.base, pts, w, self.sc.r_for)
-        self.graph = dynamic_graph(self.base, mass, self.sc.planner.prune_threshold, keep,
-                                   self.sc.planner.min_vertices)
+        self.graph = dynamic_graph(
+            self.base, mass, self.sc.planner.prune_threshold, keep, self.sc.planner.min_vertices
+        )
 
     def problem(self, planning: list[int], fixed: bool = True) -> HorizonProblem:
         """The HorizonProblem of the agents ``planning`` now, conditioned on the others' plans."""
         sc = self.sc
-        states = tuple(AgentState((float(self.agents[a].position[0]),
-                                   float(self.agents[a].position[1])),
-                                  tuple(self.agents[a].committed), self.agents[a].previous,
-                                  self.agents[a].last_aim) for a in planning)
+        states = tuple(
+            AgentState(
+                (float(self.agents[a].position[0]), float(self.agents[a].position[1])),
+                tuple(self.agents[a].committed),
+                self.agents[a].previous,
+                self.agents[a].last_aim,
+            )
+            for a in planning
+        )
         fe, fa, fp = [], [], []
         if fixed:
             for j, ag in enumerate(self.agents):
@@ -136,14 +154,29 @@ class Simulator:
                         fp.append(float(self.sensor.p_d(ag.route_uav[i], np.asarray(q))))
         b = self.belief
         pr = HorizonProblem(
-            grid=b.grid, sensor=self.sensor, speed=sc.uav.speed_km_s, horizon=sc.planner.horizon,
-            objective=sc.planner.objective, graph=self.graph, agents=states,
-            cell_w=b.w_grid.copy(), part_w=b.w_part.copy(), part_pos=np.zeros((0, len(b.pos), 2)),
-            part_track=b.track.copy(), fixed_epoch=np.asarray(fe, int),
-            fixed_aim=np.asarray(fa, float).reshape(-1, 2), fixed_pd=np.asarray(fp, float),
+            grid=b.grid,
+            sensor=self.sensor,
+            speed=sc.uav.speed_km_s,
+            horizon=sc.planner.horizon,
+            objective=sc.planner.objective,
+            graph=self.graph,
+            agents=states,
+            cell_w=b.w_grid.copy(),
+            part_w=b.w_part.copy(),
+            part_pos=np.zeros((0, len(b.pos), 2)),
+            part_track=b.track.copy(),
+            fixed_epoch=np.asarray(fe, int),
+            fixed_aim=np.asarray(fa, float).reshape(-1, 2),
+            fixed_pd=np.asarray(fp, float),
             t0=self.k * self.sensor.period,
-            meta={"scenario": sc.name, "seed": self.seed, "epoch": self.k,
-                  "planner": self.spec.name, "agents": list(planning)})
+            meta={
+                "scenario": sc.name,
+                "seed": self.seed,
+                "epoch": self.k,
+                "planner": self.spec.name,
+                "agents": list(planning),
+            },
+        )
         n_ep = max(pr.required_epochs, int(pr.fixed_epoch.max()) + 1 if len(fe) else 0)
         pos = b.predict(np.arange(n_ep) * self.sensor.period, self.rng_plan)
         return replace(pr, part_pos=pos)
@@ -152,8 +185,19 @@ class Simulator:
         t0 = time.perf_counter()
         if self.replans % self.sc.planner.regenerate_every == 0:
             self._regenerate()
+        t1 = time.perf_counter()
         pr = self.problem(planning)
+        t2 = time.perf_counter()
         res = self.spec.solve(pr, self.budget)
+        self.timing.append(
+            {
+                "graph_ms": 1e3 * (t1 - t0),
+                "problem_ms": 1e3 * (t2 - t1),
+                "looks_ms": 1e3 * res.build_s,
+                "plan_ms": 1e3 * res.solve_s,
+                "agents": len(planning),
+            }
+        )
         if res.plan is None:
             raise RuntimeError(f"{self.spec.name} returned no plan ({res.status})")
         for i, a in enumerate(planning):
@@ -188,13 +232,15 @@ class Simulator:
         t = self.k * T
         if hit is not None and self.t_detect is None:
             self.t_detect = t
-            self.belief.update_detection(np.asarray(hit[0]), hit[1], self.sensor.r_fov,
-                                         self.rng_belief)
+            self.belief.update_detection(
+                np.asarray(hit[0]), hit[1], self.sensor.r_fov, self.rng_belief
+            )
         elif aims:
             self.belief.update_no_detection(np.asarray(aims), np.asarray(pds), self.sensor.r_fov)
         self.cdp.append((t + T, self.belief.cdp))
-        if (self.t_detect is not None and self.sc.mission.stop_on_detection) or \
-                (self.k + 1) * T >= self.sc.mission.duration_s:
+        if (self.t_detect is not None and self.sc.mission.stop_on_detection) or (
+            self.k + 1
+        ) * T >= self.sc.mission.duration_s:
             return True
         self._move(T)
         self.k += 1
@@ -241,11 +287,16 @@ class Simulator:
 
     def metrics(self) -> dict[str, Any]:
         return {
-            "scenario": self.sc.name, "planner": self.spec.name, "agents": self.m,
-            "seed": self.seed, "detected": self.t_detect is not None,
-            "t_detect_s": self.t_detect, "reward": self.belief.cdp,
+            "scenario": self.sc.name,
+            "planner": self.spec.name,
+            "agents": self.m,
+            "seed": self.seed,
+            "detected": self.t_detect is not None,
+            "t_detect_s": self.t_detect,
+            "reward": self.belief.cdp,
             "cdp_no_detection": 1.0 - self.belief.nondetect,
-            "mission_s": self.cdp[-1][0], "replans": self.replans,
+            "mission_s": self.cdp[-1][0],
+            "replans": self.replans,
             "replan_ms_median": float(np.median(self.replan_ms)) if self.replan_ms else None,
             "graph_vertices": int(self.graph.active.sum()),
         }

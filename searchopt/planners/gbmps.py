@@ -17,7 +17,7 @@ import time
 import numpy as np
 
 from ..evaluate import evaluate
-from ..looks import LookTable, build_looks
+from ..looks import LookTable, build_looks, for_elements
 from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
@@ -26,22 +26,21 @@ from .schedule import assignment, assignment_applies, greedy_slots, improve, tre
 Array = np.ndarray
 
 
-def best_schedule(lt: LookTable, a: int, slots: Array, u: Array,
-                  start: Array | None = None) -> Array:
+def best_schedule(
+    lt: LookTable, a: int, slots: Array, u: Array, start: Array | None = None
+) -> Array:
     """The final schedule on one route: exact assignment where it applies, else greedy + ascent."""
     if len(slots) and assignment_applies(lt, slots):
         return assignment(lt, slots, u)[1]
     if start is None:
         last = lt.problem.agents[a].last_aim
-        start = greedy_slots(lt, slots, u.copy(), None if last is None else np.asarray(last),
-                             -1)[0]
+        start = greedy_slots(lt, slots, u.copy(), None if last is None else np.asarray(last), -1)[0]
     return improve(lt, a, slots, start, u)
 
 
-def for_scores(lt: LookTable, a: int, u: Array) -> Array:
+def for_scores(pr: HorizonProblem, a: int, u: Array) -> Array:
     """FOR(P) reward (17) of every route of agent a, conditioned on the mass u."""
-    pr = lt.problem
-    fe = lt.for_elements[a]
+    fe = for_elements(pr, a)
     out = np.empty(len(pr.routes(a)))
     for r, route in enumerate(pr.routes(a)):
         el = np.unique(np.concatenate([fe[n] for n in route.nodes]))
@@ -57,36 +56,41 @@ def _pick(pr: HorizonProblem, a: int, scores: Array) -> int:
 
 
 def plan_gbmps(pr: HorizonProblem, method: str, lt: LookTable | None = None) -> Plan:
-    """Sequential GBMPS plan for all agents of ``pr``."""
-    lt = build_looks(pr) if lt is None else lt
-    u = lt.w.copy()
+    """Sequential GBMPS plan for all agents of ``pr``.
+
+    Without a given look table the decoupled method builds the tasks of each chosen path only.
+    """
+    if method not in ("coupled", "decoupled"):
+        raise ValueError(f"unknown GBMPS method {method!r}")
+    full = build_looks(pr) if lt is None and method == "coupled" else lt
+    u = pr.weights.copy()
     agents = []
     for a in range(pr.n_agents):
         if method == "coupled":
-            rewards, choices = tree_greedy(lt, a, u)
+            assert full is not None
+            table = full
+            rewards, choices = tree_greedy(table, a, u)
             r = _pick(pr, a, rewards)
-            slots = lt.route_slots(a, r)
-            choice = best_schedule(lt, a, slots, u, start=choices[r])
-        elif method == "decoupled":
-            r = _pick(pr, a, for_scores(lt, a, u))
-            slots = lt.route_slots(a, r)
-            choice = best_schedule(lt, a, slots, u)
+            start: Array | None = choices[r]
         else:
-            raise ValueError(f"unknown GBMPS method {method!r}")
+            r = _pick(pr, a, for_scores(pr, a, u))
+            table = full if full is not None else build_looks(pr, {a: pr.routes(a)[r].nodes})
+            start = None
+        choice = best_schedule(table, a, table.route_slots(a, r), u, start=start)
         for c in choice[choice >= 0]:
-            lt.apply(u, int(c))
-        route = pr.routes(a)[r]
-        aims = tuple(None if c < 0 else (float(lt.cand_aim[c][0]), float(lt.cand_aim[c][1]))
-                     for c in choice)
-        agents.append(AgentPlan(route.path, aims))
+            table.apply(u, int(c))
+        aims = tuple(
+            None if c < 0 else (float(table.cand_aim[c][0]), float(table.cand_aim[c][1]))
+            for c in choice
+        )
+        agents.append(AgentPlan(pr.routes(a)[r].path, aims))
     return Plan(tuple(agents))
 
 
 def solve_gbmps(pr: HorizonProblem, method: str, name: str) -> SolveResult:
     t0 = time.perf_counter()
-    lt = build_looks(pr)
+    lt = build_looks(pr) if method == "coupled" else None
     t1 = time.perf_counter()
     plan = plan_gbmps(pr, method, lt)
     t2 = time.perf_counter()
-    return SolveResult(name, "feasible", plan, evaluate(pr, plan).objective, None, t1 - t0,
-                       t2 - t1)
+    return SolveResult(name, "feasible", plan, evaluate(pr, plan).objective, None, t1 - t0, t2 - t1)

@@ -33,8 +33,9 @@ def _feasible(lt: LookTable, lo: int, hi: int, last: Array | None, gap: int) -> 
     return d <= slew * gap + 1e-6
 
 
-def greedy_slots(lt: LookTable, slots: Array, u: Array, last: Array | None,
-                 last_e: int) -> tuple[Array, float, Array | None, int]:
+def greedy_slots(
+    lt: LookTable, slots: Array, u: Array, last: Array | None, last_e: int
+) -> tuple[Array, float, Array | None, int]:
     """Chronological greedy over ``slots`` (u updated in place): best feasible task per epoch."""
     ch = np.full(len(slots), -1)
     acc = 0.0
@@ -90,8 +91,11 @@ def assignment_applies(lt: LookTable, slots: Array) -> bool:
         return False
     lo, hi = int(lt.slot_ptr[slots[0]]), int(lt.slot_ptr[slots[-1] + 1]) if len(slots) else 0
     ptr = lt.cov_ptr
-    counts = np.concatenate([np.diff(ptr[lt.slot_ptr[s] : lt.slot_ptr[s + 1] + 1])
-                             for s in slots]) if hi > lo else np.zeros(0)
+    counts = (
+        np.concatenate([np.diff(ptr[lt.slot_ptr[s] : lt.slot_ptr[s + 1] + 1]) for s in slots])
+        if hi > lo
+        else np.zeros(0)
+    )
     return bool(np.all(counts == 1))
 
 
@@ -130,8 +134,9 @@ def schedule_value(lt: LookTable, choice: Array, u0: Array) -> float:
     return float(u0.sum() - u.sum())
 
 
-def improve(lt: LookTable, a: int, slots: Array, choice: Array, u0: Array,
-            max_passes: int = 4) -> Array:
+def improve(
+    lt: LookTable, a: int, slots: Array, choice: Array, u0: Array, max_passes: int = 4
+) -> Array:
     """Coordinate ascent over the epochs of one route (slew-feasible moves only)."""
     choice = choice.copy()
     slew = lt.problem.sensor.slew_km
@@ -169,8 +174,15 @@ def improve(lt: LookTable, a: int, slots: Array, choice: Array, u0: Array,
     return choice
 
 
-def _neighbours_ok(lt: LookTable, slots: Array, choice: Array, k: int, lo: int, hi: int,
-                   last0: tuple[float, float] | None) -> Array:
+def _neighbours_ok(
+    lt: LookTable,
+    slots: Array,
+    choice: Array,
+    k: int,
+    lo: int,
+    hi: int,
+    last0: tuple[float, float] | None,
+) -> Array:
     slew = lt.problem.sensor.slew_km
     assert slew is not None
     ok = np.ones(hi - lo, bool)

@@ -1,0 +1,459 @@
+"""Command line: ``searchopt simulate | instance | solve | evaluate | solvers``.
+
+Every command validates its input at the boundary. Bad input (unreadable or invalid file, unknown
+name, value out of range, infeasible plan) prints one line ``searchopt: error: FILE: FIELD:
+REASON`` on stderr and exits 2, never a traceback. Output files are written to a temporary file in
+the target directory and moved into place, so a failed run never leaves a partial file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+from .config import InputError, Scenario, load_scenario, validation_error
+
+PROG = "searchopt"
+MAX_AGENTS = 16
+_FIELD = re.compile(r"^([A-Za-z_][\w.\[\]-]*): (.+)$", re.S)
+
+
+class CliError(Exception):
+    """Bad input at the command boundary: ``file: field: reason``."""
+
+    def __init__(self, file: str | Path, field: str, reason: str, code: int = 2) -> None:
+        self.code = code
+        super().__init__(f"{file}: {field}: {_one_line(reason)}")
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _from_exc(file: str | Path, exc: BaseException, default_field: str) -> CliError:
+    """A CliError for a core exception raised while reading ``file``."""
+    if isinstance(exc, InputError):
+        return CliError(exc.file, exc.field, exc.reason)
+    if isinstance(exc, json.JSONDecodeError):
+        return CliError(
+            file, "(json)", f"invalid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})"
+        )
+    if isinstance(exc, KeyError):
+        key = exc.args[0] if exc.args else "?"
+        return CliError(file, str(key), "missing or invalid key")
+    if isinstance(exc, FileNotFoundError):
+        return CliError(file, "(file)", "no such file")
+    if isinstance(exc, IsADirectoryError):
+        return CliError(file, "(file)", "is a directory")
+    if isinstance(exc, OSError):
+        return CliError(file, "(file)", exc.strerror or str(exc))
+    if isinstance(exc, UnicodeDecodeError):
+        return CliError(file, "(file)", "not UTF-8 text")
+    msg = _one_line(str(exc)) or type(exc).__name__
+    m = _FIELD.match(msg)
+    if m and isinstance(exc, ValueError):
+        return CliError(file, m.group(1), m.group(2))
+    if isinstance(exc, TypeError | AttributeError | IndexError):
+        return CliError(file, default_field, f"malformed document ({msg})")
+    return CliError(file, default_field, msg)
+
+
+_LOAD_ERRORS = (ValueError, KeyError, TypeError, IndexError, AttributeError, OSError)
+
+
+def _read_json(path: str, kind: str) -> dict[str, Any]:
+    try:
+        d = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise _from_exc(path, e, "(file)") from None
+    if not isinstance(d, dict):
+        raise CliError(path, "(top level)", f"not a {kind} document (expected a JSON object)")
+    return d
+
+
+def _load_problem(path: str) -> Any:
+    from .problem import HorizonProblem
+
+    d = _read_json(path, "searchopt.horizon-problem")
+    try:
+        return HorizonProblem.from_dict(d)
+    except _LOAD_ERRORS as e:
+        raise _from_exc(path, e, "(problem)") from None
+
+
+def _load_plan(path: str) -> Any:
+    from .plan import Plan
+
+    d = _read_json(path, "searchopt.plan")
+    try:
+        return Plan.from_dict(d)
+    except _LOAD_ERRORS as e:
+        raise _from_exc(path, e, "(plan)") from None
+
+
+def _atomic_write(path: str | Path, write: Callable[[str], None]) -> None:
+    """Call ``write(tmp)`` on a temporary file beside ``path``, then move it into place."""
+    p = Path(path)
+    if p.is_dir():
+        raise CliError(p, "(file)", "is a directory")
+    try:
+        fd, tmp = tempfile.mkstemp(
+            prefix=f".{p.name}.", suffix=p.suffix or ".tmp", dir=p.parent if str(p.parent) else "."
+        )
+    except OSError as e:
+        raise CliError(p, "(file)", f"cannot write: {e.strerror or e}") from None
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, p)
+    except OSError as e:
+        raise CliError(p, "(file)", f"cannot write: {e.strerror or e}") from None
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _write_json(path: str | Path, obj: Any) -> None:
+    def w(tmp: str) -> None:
+        Path(tmp).write_text(json.dumps(obj, indent=1, default=_jsonable) + "\n", encoding="utf-8")
+
+    _atomic_write(path, w)
+
+
+def _jsonable(x: Any) -> Any:
+    """json.dumps fallback for numpy scalars and arrays."""
+    if hasattr(x, "tolist"):
+        return x.tolist()
+    if isinstance(x, set | tuple):
+        return list(x)
+    return str(x)
+
+
+def _print_json(obj: Any) -> None:
+    print(json.dumps(obj, default=_jsonable))
+
+
+def _fmt(x: float | None, spec: str = ".6g") -> str:
+    return "-" if x is None else format(x, spec)
+
+
+# ---- scenario options --------------------------------------------------------------------------
+def _usable(name: str) -> bool:
+    """True if the entry's backend is installed and its module can be imported."""
+    from .registry import REGISTRY
+
+    spec = REGISTRY[name]
+    if not spec.available():
+        return False
+    try:
+        return importlib.util.find_spec(spec.target.split(":")[0]) is not None
+    except (ImportError, ValueError):
+        return False
+
+
+def _scenario(args: argparse.Namespace) -> Scenario:
+    """The scenario file with the command line's --planner/--agents/--seed applied."""
+    from .registry import planner_names
+
+    sc = load_scenario(args.scenario)
+    f = args.scenario
+    if args.agents is not None and not 1 <= args.agents <= MAX_AGENTS:
+        raise CliError(f, "--agents", f"must be between 1 and {MAX_AGENTS}, got {args.agents}")
+    if args.seed is not None and args.seed < 0:
+        raise CliError(f, "--seed", f"must be >= 0, got {args.seed}")
+    planner = getattr(args, "planner", None)
+    name = planner or sc.planner.name
+    field = "--planner" if planner else "planner.name"
+    if name not in planner_names():
+        raise CliError(
+            f, field, f"unknown planner {name!r}; choose from {', '.join(planner_names())}"
+        )
+    if not _usable(name):
+        raise CliError(f, field, f"planner {name!r} is not available (backend not installed)")
+    over: dict[str, dict[str, Any]] = {"planner": {"name": name}}
+    if args.agents is not None:
+        over["uav"] = {"agents": args.agents}
+    if args.seed is not None:
+        over["mission"] = {"seed": args.seed}
+    try:
+        return sc.with_overrides(**over)
+    except ValidationError as e:
+        raise validation_error(f, e) from None
+
+
+# ---- commands ----------------------------------------------------------------------------------
+def cmd_simulate(args: argparse.Namespace) -> int:
+    """Run one receding-horizon mission; print its metrics, optionally save plots."""
+    from .simulation import Simulator
+
+    sc = _scenario(args)
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        if out.exists() and not out.is_dir():
+            raise CliError(out, "--out", "exists and is not a directory")
+        try:
+            out.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise CliError(out, "--out", f"cannot create directory: {e.strerror or e}") from None
+    sim = Simulator(sc)
+    progress = not args.json and not args.no_progress and sys.stderr.isatty()
+    metrics = sim.run(progress=progress)
+    if out is not None:
+        from . import plots
+
+        _write_json(out / "metrics.json", metrics)
+        _atomic_write(out / "snapshot.png", lambda tmp: plots.snapshot(sim, tmp))
+        _atomic_write(out / "cdp.png", lambda tmp: plots.cdp_plot(sim, tmp, sim.t_detect))
+    if args.json:
+        _print_json(metrics)
+        return 0
+    det = metrics["detected"]
+    print(
+        f"{sc.name}: planner {metrics['planner']}, {metrics['agents']} agent(s), "
+        f"seed {metrics['seed']}"
+    )
+    print(
+        f"  detected  {'yes' if det else 'no'}"
+        + (f" at T* = {metrics['t_detect_s']:.0f} s" if det else "")
+    )
+    print(f"  CDP       {metrics['reward']:.4f} after {metrics['mission_s']:.0f} s")
+    print(
+        f"  replans   {metrics['replans']} (median {_fmt(metrics['replan_ms_median'], '.1f')} ms)"
+    )
+    if out is not None:
+        print(f"  wrote     {out / 'metrics.json'}, {out / 'snapshot.png'}, {out / 'cdp.png'}")
+    return 0
+
+
+def cmd_instance(args: argparse.Namespace) -> int:
+    """Save the HorizonProblem met at planning call number --epoch of a simulated run."""
+    from .simulation import Simulator
+
+    if args.epoch < 0:
+        raise CliError(args.scenario, "--epoch", f"must be >= 0, got {args.epoch}")
+    sc = _scenario(args)
+    sim = Simulator(sc)
+    while sim.replans < args.epoch + 1:
+        if sim.step():
+            raise CliError(
+                args.scenario,
+                "--epoch",
+                f"the run ended after {sim.replans} planning call(s) "
+                f"(calls 0..{sim.replans - 1}); planning call {args.epoch} "
+                "never happens",
+            )
+    pr = sim.problem(list(range(sim.m)), fixed=False)
+    _atomic_write(args.out, pr.save)
+    n_paths = sum(len(pr.routes(a)) for a in range(pr.n_agents))
+    n_el = int((pr.cell_w != 0).sum()) + len(pr.part_w)
+    print(
+        f"wrote {args.out}: {pr.n_agents} agent(s), {n_paths} candidate paths, "
+        f"{pr.n_epochs} epochs, {n_el} elements (planning call {args.epoch}, "
+        f"t = {pr.t0:.0f} s)"
+    )
+    return 0
+
+
+def cmd_solve(args: argparse.Namespace) -> int:
+    """Solve one saved HorizonProblem with one registered solver."""
+    from .registry import REGISTRY, Budget, solver_names
+
+    names = solver_names()
+    if args.solver is None:
+        name = "milp" if "milp" in names and _usable("milp") else "coupled"
+    else:
+        name = args.solver
+        if name not in names:
+            why = "runs only inside `simulate`" if name in REGISTRY else "is not a solver"
+            raise CliError(
+                args.problem, "--solver", f"{name!r} {why}; choose from {', '.join(names)}"
+            )
+        if not _usable(name):
+            raise CliError(
+                args.problem,
+                "--solver",
+                f"solver {name!r} is not available (backend not installed)",
+            )
+    tl = args.time_limit
+    if tl is not None and not (math.isfinite(tl) and tl > 0):
+        raise CliError(args.problem, "--time-limit", f"must be a positive number, got {tl}")
+    pr = _load_problem(args.problem)
+    res = REGISTRY[name].solve(pr, Budget(time_limit=tl))
+    summary = res.summary()
+    if args.out:
+        if res.plan is None:
+            raise CliError(
+                args.out, "(plan)", f"{name} returned no plan (status {res.status})", code=1
+            )
+        _atomic_write(args.out, res.plan.save)
+    if args.json:
+        _print_json(summary)
+        return 0
+    print(f"{args.problem}: {summary['solver']} {summary['status']}")
+    print(
+        f"  objective {_fmt(summary['objective'])}   bound {_fmt(summary['bound'])}   "
+        f"gap {_fmt(summary['gap'], '.3%') if summary['gap'] is not None else '-'}"
+    )
+    print(
+        f"  build {summary['build_s']:.3f} s   solve {summary['solve_s']:.3f} s   "
+        f"wall {summary['wall_s']:.3f} s"
+    )
+    if args.out:
+        print(f"  wrote {args.out}")
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    """Re-score a saved plan against a saved problem with the one scorer."""
+    from .evaluate import evaluate
+
+    pr = _load_problem(args.problem)
+    plan = _load_plan(args.plan)
+    try:
+        ev = evaluate(pr, plan)
+    except (ValueError, KeyError, IndexError) as e:
+        msg = _one_line(str(e))
+        m = re.match(r"^(agents\[\d+\](?:\.\w+(?:\[\d+\])?)?) (.+)$", msg)
+        if m:
+            raise CliError(args.plan, m.group(1), m.group(2)) from None
+        if msg.startswith("plan has"):
+            raise CliError(args.plan, "agents", msg) from None
+        raise _from_exc(args.plan, e, "(plan)") from None
+    out = {
+        "objective": ev.objective,
+        "reward": ev.reward,
+        "flight_time_s": ev.flight_time_s,
+        "agent_reward": list(ev.agent_reward),
+        "objective_kind": pr.objective,
+    }
+    if args.json:
+        _print_json(out)
+        return 0
+    print(f"{args.plan}: objective ({pr.objective}) {ev.objective:.9g}")
+    print(
+        f"  reward {ev.reward:.6g}   flight time {ev.flight_time_s:.1f} s   per agent "
+        + ", ".join(f"{r:.4g}" for r in ev.agent_reward)
+    )
+    return 0
+
+
+def cmd_solvers(args: argparse.Namespace) -> int:
+    """List every registered planner/solver and whether it can run here."""
+    from .registry import REGISTRY, planner_names, solver_names
+
+    rows: list[dict[str, Any]] = [
+        {
+            "name": s.name,
+            "kind": "exact" if s.exact else "heuristic",
+            "available": _usable(s.name),
+            "solve": s.name in solver_names(),
+            "simulate": s.name in planner_names(),
+            "backend": s.backend,
+            "backend_installed": s.available(),
+            "description": s.description,
+        }
+        for s in REGISTRY.values()
+    ]
+    if args.json:
+        _print_json({"solvers": rows})
+        return 0
+    yn = {True: "yes", False: "no"}
+    w = max(len(r["name"]) for r in rows)
+    print(
+        f"{'name':<{w}}  {'kind':<9}  {'available':<9}  {'solve':<5}  {'simulate':<8}  description"
+    )
+    for r in rows:
+        print(
+            f"{r['name']:<{w}}  {r['kind']:<9}  {yn[r['available']]:<9}  "
+            f"{yn[r['solve']]:<5}  {yn[r['simulate']]:<8}  {r['description']}"
+        )
+    return 0
+
+
+# ---- parser ------------------------------------------------------------------------------------
+def _scenario_opts(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scenario", metavar="SCENARIO.toml", help="scenario file")
+    p.add_argument("--agents", type=int, metavar="M", help=f"number of UAVs (1..{MAX_AGENTS})")
+    p.add_argument("--seed", type=int, metavar="S", help="random seed (overrides mission.seed)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog=PROG,
+        description="Cooperative UAV target search "
+        "(Collins, Riehl & Vegdahl 2007): GBMPS beside exact models.",
+    )
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    p = sub.add_parser("simulate", help="run one receding-horizon search mission")
+    _scenario_opts(p)
+    p.add_argument("--planner", metavar="P", help="planner name (see `searchopt solvers`)")
+    p.add_argument("--out", metavar="DIR", help="write metrics.json, snapshot.png, cdp.png here")
+    p.add_argument("--json", action="store_true", help="print the metrics as one JSON object")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("instance", help="dump the HorizonProblem of one planning call")
+    _scenario_opts(p)
+    p.add_argument("--out", metavar="FILE.json", required=True, help="problem file to write")
+    p.add_argument(
+        "--epoch",
+        type=int,
+        default=0,
+        metavar="K",
+        help="planning call number (0: the initial instant)",
+    )
+    p.set_defaults(func=cmd_instance)
+
+    p = sub.add_parser("solve", help="solve a saved HorizonProblem")
+    p.add_argument("problem", metavar="FILE.json", help="problem file")
+    p.add_argument(
+        "--solver", metavar="NAME", help="solver (default: milp if available, else coupled)"
+    )
+    p.add_argument("--time-limit", type=float, metavar="SEC", help="solver time limit (s)")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    p.add_argument("--out", metavar="PLAN.json", help="save the plan")
+    p.set_defaults(func=cmd_solve)
+
+    p = sub.add_parser("evaluate", help="re-score a plan against a problem")
+    p.add_argument("problem", metavar="FILE.json", help="problem file")
+    p.add_argument("plan", metavar="PLAN.json", help="plan file")
+    p.add_argument("--json", action="store_true", help="print the scores as one JSON object")
+    p.set_defaults(func=cmd_evaluate)
+
+    p = sub.add_parser("solvers", help="list the registered planners and solvers")
+    p.add_argument("--json", action="store_true", help="print the table as one JSON object")
+    p.set_defaults(func=cmd_solvers)
+    return ap
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point; returns the exit code (0 ok, 2 bad input)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:
+        return e.code if isinstance(e.code, int) else 2
+    try:
+        code: int = args.func(args)
+        return code
+    except CliError as e:
+        err, code = str(e), e.code
+    except InputError as e:
+        err, code = str(e), 2
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
+    print(f"{PROG}: error: {_one_line(err)}", file=sys.stderr)
+    return code
