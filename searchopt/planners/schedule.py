@@ -89,7 +89,9 @@ def assignment_applies(lt: LookTable, slots: Array) -> bool:
     pr = lt.problem
     if pr.sensor.slew_km is not None or not pr.sensor.constant_pd:
         return False
-    lo, hi = int(lt.slot_ptr[slots[0]]), int(lt.slot_ptr[slots[-1] + 1]) if len(slots) else 0
+    if len(slots) == 0:  # no epoch: the empty schedule is trivially exact
+        return True
+    lo, hi = int(lt.slot_ptr[slots[0]]), int(lt.slot_ptr[slots[-1] + 1])
     ptr = lt.cov_ptr
     counts = (
         np.concatenate([np.diff(ptr[lt.slot_ptr[s] : lt.slot_ptr[s + 1] + 1]) for s in slots])

@@ -1,0 +1,115 @@
+"""Simulator: determinism per seed, consistency of its metrics and CDP series (3.1, 4)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from searchopt.config import load_scenario
+from searchopt.evaluate import check_plan, evaluate
+from searchopt.simulation import Simulator
+
+SMALL = Path(__file__).resolve().parents[1] / "experiments" / "scenarios" / "small.toml"
+
+
+@pytest.fixture(scope="module")
+def small():
+    return load_scenario(SMALL)
+
+
+def _run(sc, seed, planner=None, agents=None):
+    sim = Simulator(sc, planner=planner, agents=agents, seed=seed)
+    return sim, sim.run()
+
+
+@pytest.mark.parametrize("planner", ["coupled", "decoupled", "static-lattice"])
+def test_same_seed_same_run(small, planner):
+    s1, m1 = _run(small, 3, planner)
+    s2, m2 = _run(small, 3, planner)
+    drop = {"replan_ms_median"}  # wall clock
+    assert {k: v for k, v in m1.items() if k not in drop} == \
+        {k: v for k, v in m2.items() if k not in drop}
+    assert s1.cdp == s2.cdp
+    assert s1.looks == s2.looks
+    np.testing.assert_array_equal(s1.truth, s2.truth)
+
+
+def test_different_seeds_differ(small):
+    runs = [_run(small, s) for s in (0, 1, 2)]
+    series = [tuple(sim.cdp) for sim, _ in runs]
+    truths = [tuple(sim.truth) for sim, _ in runs]
+    assert len(set(series)) == 3 and len(set(truths)) == 3
+
+
+@pytest.mark.parametrize("seed", [0, 1, 4])
+def test_metrics_consistent(small, seed):
+    sim, m = _run(small, seed)
+    assert m["seed"] == seed and m["agents"] == small.uav.agents
+    assert m["planner"] == "coupled"
+    t = [t for t, _ in sim.cdp]
+    c = [c for _, c in sim.cdp]
+    assert t == sorted(t) and t[0] == 0.0
+    assert all(0.0 <= x <= 1.0 for x in c)
+    assert all(b >= a - 1e-12 for a, b in zip(c[:-1], c[1:], strict=True))  # CDP monotone
+    assert m["reward"] == pytest.approx(c[-1])
+    assert m["mission_s"] == t[-1] <= small.mission.duration_s + 1e-9
+    if m["detected"]:
+        assert m["t_detect_s"] is not None and m["t_detect_s"] < m["mission_s"]
+    else:
+        assert m["t_detect_s"] is None
+    if small.mission.after_detection == "search" or not m["detected"]:
+        # detections are treated as empty dwells: the run lasts the mission, CDP = 1 - P(miss)
+        assert m["mission_s"] == pytest.approx(small.mission.duration_s)
+        assert m["reward"] == pytest.approx(m["cdp_no_detection"])
+        assert not sim.belief.detected
+    assert m["replans"] >= 1 and m["replan_ms_median"] > 0
+    assert sim.belief.total == pytest.approx(1.0)
+    assert np.all((sim.belief.pos >= 0) & (sim.belief.pos <= 20.0))
+
+
+def test_first_problem_is_valid_and_plan_feasible(small):
+    sim = Simulator(small, seed=5)
+    pr = sim.problem(list(range(sim.m)), fixed=False)
+    assert pr.n_agents == 2 and pr.n_epochs >= pr.required_epochs
+    assert pr.cell_w.sum() + pr.part_w.sum() == pytest.approx(1.0)
+    plan = sim.spec.solve(pr).plan
+    assert check_plan(pr, plan) == []
+    assert evaluate(pr, plan).reward > 0
+    # the looks the agents execute first are the plan's first aims
+    for ag in sim.agents:
+        assert ag.plan is not None and ag.plan_k == 0
+
+
+def test_other_agents_schedules_become_fixed_looks(small):
+    sim = Simulator(small, seed=2)
+    for _ in range(3):
+        sim.step()
+    other = sim.agents[1]
+    off = sim.k - other.plan_k
+    want = [(i - off, q) for i, q in enumerate(other.plan.aims) if i >= off and q is not None]
+    pr = sim.problem([0])
+    assert pr.n_agents == 1
+    assert pr.fixed_epoch.tolist() == [e for e, _ in want]
+    np.testing.assert_allclose(pr.fixed_aim, np.array([q for _, q in want]).reshape(-1, 2))
+    np.testing.assert_allclose(pr.fixed_pd, small.sensor.p_detect)
+    assert pr.n_epochs >= max([e for e, _ in want], default=-1) + 1
+    assert len(sim.problem([0, 1]).fixed_epoch) == 0
+
+
+@pytest.mark.parametrize("mode", ["stop", "track"])
+def test_after_detection_modes(small, mode):
+    sc = small.with_overrides(mission={"after_detection": mode})
+    for seed in range(12):
+        sim, m = _run(sc, seed)
+        if m["detected"]:
+            break
+    else:
+        pytest.skip("no detection in 12 seeds")
+    assert m["reward"] == 1.0 and sim.belief.detected
+    assert sim.belief.total == pytest.approx(1.0)
+    if mode == "stop":
+        assert m["mission_s"] == pytest.approx(m["t_detect_s"] + small.sensor.period_s)
+    else:
+        assert m["mission_s"] == pytest.approx(small.mission.duration_s)
