@@ -113,12 +113,17 @@ class PlannerConfig(_Model):
     # "event": only the agents at a waypoint replan, conditioned on the others' schedules (paper);
     # "team": all agents replan at every event.
     replan: Literal["event", "team"] = "event"
+    # Time limit of one exact solve when an exact planner (exact-milp, exact-cpsat) is simulated.
+    time_limit_s: Pos = 10.0
 
 
 class MissionConfig(_Model):
     duration_s: Pos = 3600.0
     seed: Annotated[int, Field(ge=0)] = 0
-    stop_on_detection: bool = True
+    # What the first detection does: "search" records T* and the team keeps searching as though
+    # the dwell had been empty (the final CDP then measures the search plan); "track" turns the
+    # target into a particle filter and the team goes on; "stop" ends the run at T*.
+    after_detection: Literal["search", "track", "stop"] = "search"
 
 
 class Scenario(_Model):

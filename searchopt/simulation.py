@@ -68,7 +68,7 @@ class Simulator:
     ) -> None:
         self.sc = sc
         self.spec = get(planner or sc.planner.name)
-        self.budget = budget or Budget()
+        self.budget = budget or Budget(time_limit=sc.planner.time_limit_s)
         self.m = agents or sc.uav.agents
         self.seed = sc.mission.seed if seed is None else seed
         root = np.random.default_rng(self.seed)
@@ -105,16 +105,15 @@ class Simulator:
 
     # ---- truth -------------------------------------------------------------------------------
     def _draw_truth(self) -> Array:
-        sc, rng = self.sc, self.rng_truth
-        w, h = sc.region.width_km, sc.region.height_km
-        cl = sc.prior.clusters
-        if not cl or rng.random() < sc.prior.grid_mass:
-            return np.array([rng.random() * w, rng.random() * h])
-        p = np.array([c.weight for c in cl], float)
-        c = cl[int(rng.choice(len(cl), p=p / p.sum()))]
-        x = rng.normal(c.mean_km, c.sigma_km, (1, 2))
-        self.belief.motion._reflect(x, np.zeros((1, 2)))
-        return x[0]
+        """The truth target drawn from the prior x(0) itself: a cell (uniform inside it) or a
+        particle, with probability equal to its weight, so that the belief is calibrated."""
+        b, rng = self.belief, self.rng_truth
+        w = np.concatenate([b.w_grid, b.w_part])
+        i = int(rng.choice(len(w), p=w / w.sum()))
+        if i >= b.grid.n:
+            return b.pos[i - b.grid.n].copy()
+        jitter = (rng.random(2) - 0.5) * np.array([b.grid.dx, b.grid.dy])
+        return b.centres[i] + jitter
 
     # ---- planning ----------------------------------------------------------------------------
     def _regenerate(self) -> None:
@@ -230,17 +229,20 @@ class Simulator:
                 hit = (q, p)
                 break
         t = self.k * T
+        mode = self.sc.mission.after_detection
         if hit is not None and self.t_detect is None:
             self.t_detect = t
+        if hit is not None and mode != "search":
             self.belief.update_detection(
                 np.asarray(hit[0]), hit[1], self.sensor.r_fov, self.rng_belief
             )
         elif aims:
+            # "search" mode treats a detection like an empty dwell: the team keeps searching,
+            # so the final CDP measures the search plan itself
             self.belief.update_no_detection(np.asarray(aims), np.asarray(pds), self.sensor.r_fov)
         self.cdp.append((t + T, self.belief.cdp))
-        if (self.t_detect is not None and self.sc.mission.stop_on_detection) or (
-            self.k + 1
-        ) * T >= self.sc.mission.duration_s:
+        over = (self.k + 1) * T >= self.sc.mission.duration_s
+        if over or (self.t_detect is not None and mode == "stop"):
             return True
         self._move(T)
         self.k += 1
