@@ -72,7 +72,8 @@ def main() -> None:
              f"{a.seeds} seeds per cell, scenario `{Path(a.scenario).name}`, {meta['machine']}, "
              f"{wall:.0f} s wall.", "",
              "| planner | M | detected | mean T* (detected) | mean T* (undetected = mission) "
-             "| T*(M)/T*(1) | paper ratio | final CDP | paper CDP |", "|---|---|---|---|---|---|---|---|---|"]
+             "| T*(M)/T*(1) | paper ratio | final CDP | paper CDP |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         base = next(x for x in rows if x["planner"] == r["planner"] and x["agents"] == 1)
         ratio = r["t_detect_mean_censored"] / base["t_detect_mean_censored"]

@@ -22,7 +22,7 @@ class Budget:
     time_limit: float | None = None
     threads: int = 1
     seed: int = 0
-    mip_rel_gap: float = 1e-9
+    mip_rel_gap: float = 1e-6  # "optimal" = proven within this relative gap
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,115 @@
+"""Joint model of all agents in OR-Tools CP-SAT, integer-scaled (models/README.md, "CP-SAT").
+
+Same variables and rows as the MILP (:mod:`searchopt.models.common`). x, z, y and u are
+Booleans (u is integral at an optimum, README proof 1); a varying-P_D group value t_g becomes the
+integer T_g = S t_g and its cut rows are rounded *outwards* (coefficients of x up, right-hand side
+up), so the scaled model stays a relaxation. Objective coefficients are rounded to the nearest
+integer of S c_j; for every 0/1 solution v
+
+    c.v <= (round(S c).v + E) / S,   E = sum_j max(0, S c_j - round(S c_j)) <= n_terms / 2,
+
+so bound = (CP-SAT bound + E) / S is a proven upper bound. The status is "optimal" only when
+that bound and the evaluated objective agree within the tolerance (README, "CP-SAT rounding").
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from ortools.sat.python import cp_model
+
+from ..looks import build_looks
+from ..problem import HorizonProblem
+from ..registry import Budget
+from ..result import SolveResult
+from .common import Master, ModelData, Row, T, build_model, optimise, warm_start
+
+Array = np.ndarray
+SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
+
+
+class CpsatBackend:
+    """A :class:`~searchopt.models.common.Backend` over CP-SAT."""
+
+    def __init__(self, md: ModelData, budget: Budget) -> None:
+        self.md, self.budget = md, budget
+        self.m = cp_model.CpModel()
+        big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
+        self.S = SCALE / (big if big > 0 else 1.0)
+        self.vs: list[cp_model.IntVar] = []
+        for j in range(md.n):
+            if md.kind[j] == T:
+                self.vs.append(self.m.new_int_var(0, int(math.ceil(self.S * md.ub[j])), f"t{j}"))
+            else:
+                v = self.m.new_bool_var(f"v{j}")
+                if md.ub[j] == 0:
+                    self.m.add(v == 0)
+                self.vs.append(v)
+        self.add_rows(md.rows)
+        self.err = 0.0
+
+    def add_rows(self, rows: list[Row]) -> None:
+        kind = self.md.kind
+        for idx, coef, lo, hi in rows:
+            if kind[idx[0]] == T:  # t - sum a x <= b  ->  T - sum ceil(S a) x <= ceil(S b)
+                ic = np.concatenate([[1], np.floor(self.S * coef[1:])]).astype(np.int64)
+                lo_i, hi_i = -math.inf, float(math.ceil(self.S * hi))
+            else:
+                ic = np.rint(coef).astype(np.int64)
+                lo_i, hi_i = lo, hi
+            e = cp_model.LinearExpr.weighted_sum([self.vs[j] for j in idx], ic.tolist())
+            if lo_i == hi_i:
+                self.m.add(e == int(hi_i))
+            else:
+                if not math.isinf(hi_i):
+                    self.m.add(e <= int(hi_i))
+                if not math.isinf(lo_i):
+                    self.m.add(e >= int(lo_i))
+
+    def set_objective(self, c: Array) -> None:
+        is_t = self.md.kind == T
+        sc = np.where(is_t, c, self.S * c)
+        ic = np.rint(sc)
+        self.err = float(np.maximum(sc - ic, 0.0)[~is_t].sum())
+        nz = np.flatnonzero(ic)
+        self.m.maximize(cp_model.LinearExpr.weighted_sum([self.vs[j] for j in nz],
+                                                        ic[nz].astype(np.int64).tolist()))
+
+    def solve(self, time_limit: float | None, start: Array | None) -> Master:
+        self.m.clear_hints()
+        if start is not None:
+            for j, (v, val) in enumerate(zip(self.vs, start, strict=True)):
+                self.m.add_hint(v, int(round(val * self.S)) if self.md.kind[j] == T
+                               else int(round(val)))
+        sol = cp_model.CpSolver()
+        p = sol.parameters
+        p.num_workers = max(1, self.budget.threads)
+        p.random_seed = self.budget.seed
+        if time_limit is not None:
+            p.max_time_in_seconds = max(time_limit, 1e-3)
+        st = sol.solve(self.m)
+        if st == cp_model.INFEASIBLE:
+            return Master("infeasible", None, None, "the CP-SAT model is infeasible")
+        if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
+            return Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}")
+        vals = None
+        if st in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+            vals = np.array([sol.value(v) for v in self.vs], float)
+            vals[self.md.kind == T] /= self.S
+        bound = (sol.best_objective_bound + self.err) / self.S if st != cp_model.UNKNOWN else None
+        return Master("optimal" if st == cp_model.OPTIMAL else "time_limit", vals, bound)
+
+
+def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
+    """Registry entry: the joint model in CP-SAT with the coupled plan as hint."""
+    t0 = time.perf_counter()
+    lt = build_looks(problem)
+    start = warm_start(problem, lt)
+    md = build_model(problem, lt)
+    backend = CpsatBackend(md, budget)
+    res = optimise(md, backend, budget, "cpsat", time.perf_counter() - t0, start)
+    res.info["scale"] = backend.S
+    res.info["rounding_error_bound"] = backend.err / backend.S
+    return res

@@ -1,0 +1,76 @@
+"""Library optima, time limits and the registry's solver matrix."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import pytest
+
+from searchopt.evaluate import evaluate
+from searchopt.models import bruteforce, cpsat, milp
+from searchopt.models.library import paper_problem, tiny_problem
+from searchopt.problem import HorizonProblem
+from searchopt.registry import Budget, get, solver_names
+
+INST = Path(__file__).resolve().parents[1] / "models" / "instances"
+FAST = ["tiny-1a-h1-reward", "tiny-2a-h1-rate", "tiny-2a-h2-slew-reward",
+        "tiny-3a-h1-moving-rate", "tiny-1a-h3-falloff-reward", "small-1a-h2-rate",
+        "small-2a-h1-reward"]
+
+
+def optima() -> dict[str, dict[str, str]]:
+    path = INST / "optima.csv"
+    if not path.exists():
+        return {}
+    with open(path, encoding="utf-8") as f:
+        return {r["instance"]: r for r in csv.DictReader(f)}
+
+
+@pytest.mark.parametrize("name", FAST)
+def test_known_optimum(name: str) -> None:
+    rows = optima()
+    if name not in rows:
+        pytest.skip("models/instances not generated (python -m searchopt.models.library)")
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    opt = float(rows[name]["optimal"])
+    for mod in (milp, cpsat):
+        r = mod.solve(pr, Budget(time_limit=30))
+        assert r.status == "optimal"
+        assert math.isclose(r.objective, opt, rel_tol=1e-6, abs_tol=1e-12)
+        assert r.bound is not None and r.bound >= opt * (1 - 1e-6)
+
+
+@pytest.fixture(scope="module")
+def paper() -> HorizonProblem:
+    return paper_problem(agents=4)
+
+
+@pytest.mark.parametrize("mod", [milp, cpsat])
+def test_time_limit_returns_incumbent_and_bound(paper: HorizonProblem, mod: object) -> None:
+    r = mod.solve(paper, Budget(time_limit=0.2))  # type: ignore[attr-defined]
+    assert r.status in ("time_limit", "optimal")
+    assert r.plan is not None
+    assert math.isclose(evaluate(paper, r.plan).objective, r.objective, rel_tol=1e-9)
+    assert r.bound is not None and r.bound >= r.objective * (1 - 1e-9)
+
+
+SOLVER_CASES = {"decoupled", "coupled", "sequential-exact", "milp", "cpsat"}
+
+
+def test_solver_matrix_covers_registry() -> None:
+    missing = set(solver_names()) - SOLVER_CASES
+    assert not missing, f"registered solvers without a test case: {missing}"
+
+
+@pytest.mark.parametrize("name", sorted(SOLVER_CASES))
+def test_registered_solver_on_tiny(name: str) -> None:
+    pr = tiny_problem(11, 2, 1, objective="rate")
+    best = bruteforce.solve(pr)
+    r = get(name).solve(pr, Budget(time_limit=10))
+    assert r.plan is not None and r.status in ("optimal", "feasible")
+    assert math.isclose(evaluate(pr, r.plan).objective, r.objective, rel_tol=1e-9)
+    assert r.objective <= best.objective * (1 + 1e-6)
+    if get(name).exact and name != "sequential-exact":
+        assert math.isclose(r.objective, best.objective, rel_tol=1e-6)
