@@ -9,9 +9,11 @@ single ``np.add.reduceat`` over the remaining undetected mass.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import weakref
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -97,7 +99,10 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
             seg_b.append(cut[1:])
             seg_node.append(np.full(k, n))
     sa, sb, sn = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(seg_node)
-    qi, pj = disc_join((sa + sb) / 2, np.zeros(len(sa), int), pts, np.zeros(len(pts), int), 1.5 * r)
+    box = np.array([pr.grid.width, pr.grid.height])
+    idx: BinIndex = _cached(pr, "for-elements", lambda: BinIndex(pts, np.zeros(len(pts), int),
+                                                               1.5 * r, np.zeros(2), box))
+    qi, pj = idx.query((sa + sb) / 2, np.zeros(len(sa), int))
     d = sb[qi] - sa[qi]
     t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
     near = ((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1) <= r * r + 1e-12
@@ -105,45 +110,67 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
     return tuple(np.unique(el[node_of == n]) for n in range(len(pr.nodes(a))))
 
 
-def disc_join(q: Array, qg: Array, p: Array, pg: Array, radius: float) -> tuple[Array, Array]:
-    """All pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j, vectorised.
+class BinIndex:
+    """Points p (with small non-negative int groups pg) binned into squares of side ``radius``.
 
-    Points are binned into squares of side ``radius`` keyed by group, so a disc reaches at most
-    3 x 3 bins; only those pairs are compared exactly. Points of p outside the (grown) bounding
-    box of q are dropped first.
+    ``query`` returns all pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j: a disc
+    reaches at most 3 x 3 bins, found by ``searchsorted`` on the sorted bin keys, and only
+    those pairs are compared exactly. Build once, query many times (vectorised, no loops over
+    points).
     """
+
+    def __init__(self, p: Array, pg: Array, radius: float, lo: Array, hi: Array) -> None:
+        self.p, self.r = p, max(radius, 1e-9)
+        self.origin = lo - 2 * self.r
+        self.nb = (np.ceil((hi - self.origin) / self.r) + 3).astype(np.int64)
+        pb = np.clip(((p - self.origin) / self.r).astype(np.int64), 0, self.nb - 1)
+        key = (pg.astype(np.int64) * self.nb[1] + pb[:, 1]) * self.nb[0] + pb[:, 0]
+        self.order = np.argsort(key)
+        self.skey = key[self.order]
+
+    def query(self, q: Array, qg: Array) -> tuple[Array, Array]:
+        if len(q) == 0 or len(self.p) == 0:
+            return np.zeros(0, int), np.zeros(0, int)
+        qb = np.clip(((q - self.origin) / self.r).astype(np.int64), 1, self.nb - 2)
+        base = (qg.astype(np.int64) * self.nb[1] + qb[:, 1]) * self.nb[0] + qb[:, 0]
+        rows, cols = [], []
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                k = base + dy * self.nb[0] + dx
+                lo = np.searchsorted(self.skey, k, "left")
+                cnt = np.searchsorted(self.skey, k, "right") - lo
+                tot = int(cnt.sum())
+                if tot == 0:
+                    continue
+                off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
+                rows.append(np.repeat(np.arange(len(q)), cnt))
+                cols.append(self.order[np.arange(tot) + off])
+        if not rows:
+            return np.zeros(0, int), np.zeros(0, int)
+        i, j = np.concatenate(rows), np.concatenate(cols)
+        keep = ((self.p[j] - q[i]) ** 2).sum(1) <= self.r * self.r + 1e-12
+        return i[keep], j[keep]
+
+
+def disc_join(q: Array, qg: Array, p: Array, pg: Array, radius: float) -> tuple[Array, Array]:
+    """All pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j (see :class:`BinIndex`)."""
     if len(q) == 0 or len(p) == 0:
         return np.zeros(0, int), np.zeros(0, int)
-    lo_q, hi_q = q.min(0) - radius, q.max(0) + radius
-    cand = np.flatnonzero(np.all((p >= lo_q) & (p <= hi_q), axis=1))
-    if len(cand) == 0:
-        return np.zeros(0, int), np.zeros(0, int)
-    b = max(radius, 1e-9)
-    origin = lo_q - b
-    nb = (np.ceil((hi_q - origin) / b) + 2).astype(int)
-    pb = ((p[cand] - origin) / b).astype(int)
-    # groups are small non-negative ints (epochs): key = (group, bin row, bin column)
-    key = (pg[cand] * nb[1] + pb[:, 1]) * nb[0] + pb[:, 0]
-    order = np.argsort(key, kind="stable")
-    skey = key[order]
-    qb = ((q - origin) / b).astype(int)
-    rows, cols = [], []
-    for dy in (-1, 0, 1):
-        for dx in (-1, 0, 1):
-            k = (qg * nb[1] + qb[:, 1] + dy) * nb[0] + qb[:, 0] + dx
-            lo = np.searchsorted(skey, k, "left")
-            cnt = np.searchsorted(skey, k, "right") - lo
-            tot = int(cnt.sum())
-            if tot == 0:
-                continue
-            off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-            rows.append(np.repeat(np.arange(len(q)), cnt))
-            cols.append(cand[order[np.arange(tot) + off]])
-    if not rows:
-        return np.zeros(0, int), np.zeros(0, int)
-    i, j = np.concatenate(rows), np.concatenate(cols)
-    keep = ((p[j] - q[i]) ** 2).sum(1) <= radius * radius + 1e-12
-    return i[keep], j[keep]
+    lo, hi = q.min(0) - radius, q.max(0) + radius
+    cand = np.flatnonzero(np.all((p >= lo) & (p <= hi), axis=1))
+    i, j = BinIndex(p[cand], pg[cand], radius, lo, hi).query(q, qg)
+    return i, cand[j]
+
+
+_INDEX: weakref.WeakKeyDictionary[HorizonProblem, dict[str, Any]] = weakref.WeakKeyDictionary()
+
+
+def _cached(pr: HorizonProblem, name: str, make: Callable[[], Any]) -> Any:
+    """Per-problem cache of the bin indices (several look tables share one problem)."""
+    d = _INDEX.setdefault(pr, {})
+    if name not in d:
+        d[name] = make()
+    return d[name]
 
 
 def _particle_pairs(
@@ -154,10 +181,15 @@ def _particle_pairs(
     live = np.flatnonzero(pr.part_w > 0)
     if len(live) == 0 or len(points) == 0:
         return np.zeros(0, int), np.zeros(0, int)
-    ep_used = np.unique(epochs)
-    pos = pr.part_pos[ep_used][:, live].reshape(-1, 2)
-    grp = np.repeat(ep_used, len(live))
-    i, j = disc_join(points, epochs, pos, grp, radius)
+
+    def make() -> BinIndex:
+        pos = pr.part_pos[:, live].reshape(-1, 2)
+        grp = np.repeat(np.arange(pr.n_epochs), len(live))
+        box = np.array([pr.grid.width, pr.grid.height])
+        return BinIndex(pos, grp, radius, np.zeros(2), box)
+
+    idx: BinIndex = _cached(pr, f"particles-{radius}", make)
+    i, j = idx.query(points, epochs)
     return i, pr.n_cells + live[j % len(live)]
 
 
@@ -208,7 +240,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     si, ci = pr.grid.cells_within(slot_uav, s.r_for)
     cand_s = [si]
     cand_aim = [pr.cell_centres[ci]]
-    cc = cloud_centres(pr)
+    cc = _cached(pr, "clouds", lambda: cloud_centres(pr))
     if cc.shape[1]:
         cen = cc[slot_epoch]  # (S, T, 2)
         ok = ((cen - slot_uav[:, None, :]) ** 2).sum(-1) <= s.r_for**2

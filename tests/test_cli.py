@@ -118,7 +118,10 @@ def test_instance_solve_evaluate_round_trip(
         assert s["solver"] == solver and s["objective"] > 0
         if REGISTRY[solver].exact:
             assert s["status"] in ("optimal", "feasible", "time_limit")
+        if solver in ("milp", "cpsat"):  # joint exact models prove a bound
             assert s["bound"] >= s["objective"] - 1e-9
+        elif REGISTRY[solver].exact:  # sequential-exact: exact per agent, no joint bound
+            assert s["bound"] is None
         else:
             assert s["status"] == "feasible" and s["bound"] is None
         ev = run_json(capsys, "evaluate", instance, plan, "--json")

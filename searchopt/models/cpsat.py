@@ -86,6 +86,7 @@ class CpsatBackend:
         sol = cp_model.CpSolver()
         p = sol.parameters
         p.num_workers = max(1, self.budget.threads)
+        p.relative_gap_limit = self.budget.mip_rel_gap
         p.random_seed = self.budget.seed
         if time_limit is not None:
             p.max_time_in_seconds = max(time_limit, 1e-3)
