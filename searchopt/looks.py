@@ -135,16 +135,16 @@ class BinIndex:
         base = (qg.astype(np.int64) * self.nb[1] + qb[:, 1]) * self.nb[0] + qb[:, 0]
         rows, cols = [], []
         for dy in (-1, 0, 1):
-            for dx in (-1, 0, 1):
-                k = base + dy * self.nb[0] + dx
-                lo = np.searchsorted(self.skey, k, "left")
-                cnt = np.searchsorted(self.skey, k, "right") - lo
-                tot = int(cnt.sum())
-                if tot == 0:
-                    continue
-                off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-                rows.append(np.repeat(np.arange(len(q)), cnt))
-                cols.append(self.order[np.arange(tot) + off])
+            # the three bins dx = -1, 0, 1 of a bin row are consecutive keys: one range each
+            k = base + dy * self.nb[0]
+            lo = np.searchsorted(self.skey, k - 1, "left")
+            cnt = np.searchsorted(self.skey, k + 1, "right") - lo
+            tot = int(cnt.sum())
+            if tot == 0:
+                continue
+            off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
+            rows.append(np.repeat(np.arange(len(q)), cnt))
+            cols.append(self.order[np.arange(tot) + off])
         if not rows:
             return np.zeros(0, int), np.zeros(0, int)
         i, j = np.concatenate(rows), np.concatenate(cols)

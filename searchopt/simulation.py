@@ -178,7 +178,9 @@ class Simulator:
         )
         n_ep = max(pr.required_epochs, int(pr.fixed_epoch.max()) + 1 if len(fe) else 0)
         pos = b.predict(np.arange(n_ep) * self.sensor.period, self.rng_plan)
-        return replace(pr, part_pos=pos)
+        full = replace(pr, part_pos=pos)
+        full.__dict__["trees"] = pr.trees  # route trees do not depend on the particles
+        return full
 
     def _replan(self, planning: list[int]) -> None:
         t0 = time.perf_counter()
