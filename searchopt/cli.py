@@ -289,7 +289,14 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if tl is not None and not (math.isfinite(tl) and tl > 0):
         raise CliError(args.problem, "--time-limit", f"must be a positive number, got {tl}")
     pr = _load_problem(args.problem)
-    res = REGISTRY[name].solve(pr, Budget(time_limit=tl))
+    if args.pyomo_solver is not None:
+        if name != "milp":
+            raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")
+        from .models.milp import solve_with
+
+        res = solve_with(pr, Budget(time_limit=tl), args.pyomo_solver)
+    else:
+        res = REGISTRY[name].solve(pr, Budget(time_limit=tl))
     summary = res.summary()
     if args.out:
         if res.plan is None:
@@ -422,6 +429,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--solver", metavar="NAME", help="solver (default: milp if available, else coupled)"
     )
     p.add_argument("--time-limit", type=float, metavar="SEC", help="solver time limit (s)")
+    p.add_argument(
+        "--pyomo-solver",
+        metavar="NAME",
+        help="with --solver milp: any Pyomo solver name (default appsi_highs); "
+        "an unavailable one is reported with status error",
+    )
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.add_argument("--out", metavar="PLAN.json", help="save the plan")
     p.set_defaults(func=cmd_solve)

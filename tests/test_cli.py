@@ -229,3 +229,30 @@ def test_bad_problem_and_plan_files(
     wrong = tmp_path / "wrong.json"
     wrong.write_text(json.dumps(p))
     assert_bad(capsys, ["evaluate", instance, wrong], str(wrong), "agents[")
+
+
+def test_solve_names_any_pyomo_solver(instance: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    if not _usable("milp"):
+        pytest.skip("pyomo/highspy not installed")
+    ok = run_json(
+        capsys, "solve", instance, "--solver", "milp", "--pyomo-solver", "appsi_highs", "--json"
+    )
+    base = run_json(capsys, "solve", instance, "--solver", "milp", "--json")
+    assert ok["status"] == "optimal" and ok["objective"] == pytest.approx(base["objective"])
+    miss = run_json(
+        capsys,
+        "solve",
+        instance,
+        "--solver",
+        "milp",
+        "--pyomo-solver",
+        "no_such_solver_xyz",
+        "--json",
+    )
+    assert miss["status"] == "error" and "not available" in miss["reason"]
+    assert miss["objective"] is None and miss["bound"] is None
+    assert_bad(
+        capsys,
+        ["solve", str(instance), "--solver", "coupled", "--pyomo-solver", "glpk"],
+        "--pyomo-solver",
+    )
