@@ -106,8 +106,10 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
     d = sb[qi] - sa[qi]
     t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
     near = ((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1) <= r * r + 1e-12
-    node_of, el = sn[qi[near]], elem[pj[near]]
-    return tuple(np.unique(el[node_of == n]) for n in range(len(pr.nodes(a))))
+    n_el = pr.n_cells + len(pr.part_w)
+    pair = np.unique(sn[qi[near]] * n_el + elem[pj[near]])  # sorted by node, then element
+    bounds = np.searchsorted(pair, np.arange(len(pr.nodes(a)) + 1) * n_el)
+    return tuple(pair[bounds[n] : bounds[n + 1]] % n_el for n in range(len(pr.nodes(a))))
 
 
 class BinIndex:

@@ -42,9 +42,12 @@ def for_scores(pr: HorizonProblem, a: int, u: Array) -> Array:
     """FOR(P) reward (17) of every route of agent a, conditioned on the mass u."""
     fe = for_elements(pr, a)
     out = np.empty(len(pr.routes(a)))
+    mark = np.zeros(len(u), bool)
     for r, route in enumerate(pr.routes(a)):
-        el = np.unique(np.concatenate([fe[n] for n in route.nodes]))
-        out[r] = pr.sensor.p_detect * float(u[el].sum())
+        mark[:] = False
+        for n in route.nodes:  # an element seen from several nodes counts once (union)
+            mark[fe[n]] = True
+        out[r] = pr.sensor.p_detect * float(u[mark].sum())
     return out
 
 
