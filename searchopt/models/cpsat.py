@@ -85,7 +85,7 @@ class CpsatBackend:
                                else int(round(val)))
         sol = cp_model.CpSolver()
         p = sol.parameters
-        p.num_workers = max(1, self.budget.threads)
+        p.num_workers = 8 if self.budget.threads is None else max(1, self.budget.threads)
         p.relative_gap_limit = self.budget.mip_rel_gap
         p.random_seed = self.budget.seed
         if time_limit is not None:

@@ -84,7 +84,7 @@ class PyomoBackend:
             self.opt.config.load_solution = False
             self.opt.config.stream_solver = False
             self.opt.config.mip_gap = budget.mip_rel_gap
-            self.opt.highs_options = {"threads": budget.threads, "random_seed": budget.seed,
+            self.opt.highs_options = {"threads": budget.threads or 1, "random_seed": budget.seed,
                                       "output_flag": False}
         else:
             self.opt = pyo.SolverFactory(solver)
