@@ -154,16 +154,6 @@ class BinIndex:
         return i[keep], j[keep]
 
 
-def disc_join(q: Array, qg: Array, p: Array, pg: Array, radius: float) -> tuple[Array, Array]:
-    """All pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j (see :class:`BinIndex`)."""
-    if len(q) == 0 or len(p) == 0:
-        return np.zeros(0, int), np.zeros(0, int)
-    lo, hi = q.min(0) - radius, q.max(0) + radius
-    cand = np.flatnonzero(np.all((p >= lo) & (p <= hi), axis=1))
-    i, j = BinIndex(p[cand], pg[cand], radius, lo, hi).query(q, qg)
-    return i, cand[j]
-
-
 _INDEX: weakref.WeakKeyDictionary[HorizonProblem, dict[str, Any]] = weakref.WeakKeyDictionary()
 
 

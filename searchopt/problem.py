@@ -11,7 +11,7 @@ documented in ``models/README.md``, so that a JSON reader can recompute and chec
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -127,6 +127,17 @@ class HorizonProblem:
     @cached_property
     def cell_centres(self) -> Array:
         return self.grid.centres()
+
+    def with_particles(self, part_pos: Array) -> HorizonProblem:
+        """The same instant with particle positions per epoch attached.
+
+        The route trees do not depend on the particles, so the copy keeps the ones already
+        derived (they fix how many epochs of predictions are needed in the first place).
+        """
+        out = replace(self, part_pos=part_pos)
+        if "trees" in self.__dict__:
+            out.__dict__["trees"] = self.__dict__["trees"]
+        return out
 
     @cached_property
     def weights(self) -> Array:

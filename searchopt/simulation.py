@@ -10,7 +10,7 @@ the other agents' schedules (eq 15). One ``numpy.random.Generator`` seeds everyt
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -108,12 +108,11 @@ class Simulator:
         """The truth target drawn from the prior x(0) itself: a cell (uniform inside it) or a
         particle, with probability equal to its weight, so that the belief is calibrated."""
         b, rng = self.belief, self.rng_truth
-        w = np.concatenate([b.w_grid, b.w_part])
+        pts, w = b.points()
         i = int(rng.choice(len(w), p=w / w.sum()))
         if i >= b.grid.n:
-            return b.pos[i - b.grid.n].copy()
-        jitter = (rng.random(2) - 0.5) * np.array([b.grid.dx, b.grid.dy])
-        return b.centres[i] + jitter
+            return pts[i].copy()
+        return pts[i] + (rng.random(2) - 0.5) * np.array([b.grid.dx, b.grid.dy])
 
     # ---- planning ----------------------------------------------------------------------------
     def _regenerate(self) -> None:
@@ -178,9 +177,7 @@ class Simulator:
         )
         n_ep = max(pr.required_epochs, int(pr.fixed_epoch.max()) + 1 if len(fe) else 0)
         pos = b.predict(np.arange(n_ep) * self.sensor.period, self.rng_plan)
-        full = replace(pr, part_pos=pos)
-        full.__dict__["trees"] = pr.trees  # route trees do not depend on the particles
-        return full
+        return pr.with_particles(pos)
 
     def _replan(self, planning: list[int]) -> None:
         t0 = time.perf_counter()
