@@ -267,7 +267,8 @@ def cmd_instance(args: argparse.Namespace) -> int:
 
 def cmd_solve(args: argparse.Namespace) -> int:
     """Solve one saved HorizonProblem with one registered solver."""
-    from .registry import REGISTRY, Budget, solver_names
+    from .budget import DEFAULT_TIME_LIMIT, Budget
+    from .registry import REGISTRY, solver_names
 
     names = solver_names()
     if args.solver is None:
@@ -289,6 +290,11 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if tl is not None and not (math.isfinite(tl) and tl > 0):
         raise CliError(args.problem, "--time-limit", f"must be a positive number, got {tl}")
     pr = _load_problem(args.problem)
+    if tl is None:
+        tl = DEFAULT_TIME_LIMIT
+        if REGISTRY[name].exact:
+            print(f"{PROG}: time limit {tl:g} s (the default; --time-limit SEC to change)",
+                  file=sys.stderr)
     if args.pyomo_solver is not None:
         if name != "milp":
             raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")

@@ -285,7 +285,7 @@ class HorizonProblem:
             "particles": {
                 "weight": self.part_w.tolist(),
                 "track": self.part_track.tolist(),
-                "position": np.round(self.part_pos, 9).tolist(),
+                "position": self.part_pos.tolist(),
             },
             "fixed_looks": {
                 "epoch": self.fixed_epoch.tolist(),
@@ -300,7 +300,7 @@ class HorizonProblem:
                     [r.epochs.tolist() for r in self.routes(a)] for a in range(self.n_agents)
                 ],
                 "route_uav": [
-                    [np.round(r.uav, 9).tolist() for r in self.routes(a)]
+                    [r.uav.tolist() for r in self.routes(a)]
                     for a in range(self.n_agents)
                 ],
             },

@@ -11,21 +11,9 @@ import importlib.util
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from .budget import Budget
 from .problem import HorizonProblem
 from .result import SolveResult
-
-
-@dataclass(frozen=True)
-class Budget:
-    """One solver configuration shared by every backend."""
-
-    time_limit: float | None = None
-    # None: each backend's own choice (HiGHS 1 thread; CP-SAT an 8-worker portfolio, which it
-    # needs even on 2 cores: 1 worker left the 4-agent paper instance open after 60 s, 8 workers
-    # proved it optimal in 16 s)
-    threads: int | None = None
-    seed: int = 0
-    mip_rel_gap: float = 1e-6  # "optimal" = proven within this relative gap
 
 
 @dataclass(frozen=True)

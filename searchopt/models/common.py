@@ -26,12 +26,12 @@ from typing import Protocol
 
 import numpy as np
 
+from ..budget import STALL_ROUNDS, Budget
 from ..evaluate import TOL, evaluate
 from ..looks import LookTable, build_looks
 from ..plan import AgentPlan, Plan
 from ..planners.gbmps import plan_gbmps
 from ..problem import HorizonProblem
-from ..registry import Budget
 from ..result import SolveResult
 
 Array = np.ndarray
@@ -127,8 +127,12 @@ class ModelData:
         return v
 
     # ---- outer approximation (varying P_D) -----------------------------------------------
-    def oa_cuts(self, v: Array) -> list[Row]:
-        """Tangent cuts t_g <= W(1 - e^-z0) + W e^-z0 (z - z0) violated at the solution v."""
+    def oa_cuts(self, v: Array, rel_gap: float) -> list[Row]:
+        """Tangent cuts t_g <= W(1 - e^-z0) + W e^-z0 (z - z0) violated at the solution v.
+
+        A group counts as violated when t_g exceeds its true value by more than a thousandth of
+        the relative gap tolerance of its weight (smaller overshoots cannot open the gap).
+        """
         out: list[Row] = []
         xs = np.round(v[: self.lt.n_cands])
         for cands, w, j, _ in self.groups:
@@ -137,7 +141,7 @@ class ModelData:
             lg = _logq(self.lt.cand_pd[cands])
             z = float(np.dot(lg, xs[cands]))
             f = w * -math.expm1(-z)
-            if v[j] > f + 1e-9 * max(w, 1e-12):
+            if v[j] > f + 1e-3 * rel_gap * max(w, 1e-12):
                 slope = w * math.exp(-z)
                 idx = np.concatenate([[j], cands])
                 out.append((idx, np.concatenate([[1.0], -slope * lg]), -math.inf,
@@ -343,7 +347,8 @@ class Backend(Protocol):
 
     def add_rows(self, rows: list[Row]) -> None: ...
 
-    def solve(self, time_limit: float | None, start: Array | None) -> Master: ...
+    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
+              abs_gap: float) -> Master: ...
 
 
 def warm_start(problem: HorizonProblem, lt: LookTable) -> Plan:
@@ -351,30 +356,48 @@ def warm_start(problem: HorizonProblem, lt: LookTable) -> Plan:
     return plan_gbmps(problem, "coupled", lt)
 
 
+def master_gaps(md: ModelData, budget: Budget, lam: float) -> tuple[float, float]:
+    """(relative, absolute) gap passed to the backend for one master solve.
+
+    "reward": the budget's pair as it is. "rate": the master is max R - lam T, whose optimum b
+    tends to 0; its bound gives lam + b / T_min (:meth:`ModelData.rate_bound`), so the backend
+    must close b to within half the rate tolerance times T_min for the outer test to pass.
+    """
+    if not md.rate:
+        return budget.rel_gap, budget.abs_gap
+    return budget.rel_gap, 0.5 * budget.tolerance(lam) * md.t_min
+
+
 def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s: float,
              start: Plan | None = None) -> SolveResult:
-    """Dinkelbach (rate) and outer-approximation (varying P_D) loop; README "Solve loop"."""
+    """Dinkelbach (rate) and outer-approximation (varying P_D) loop; README "Solve loop".
+
+    Ends "optimal" only when the gap test of :mod:`searchopt.budget` holds; at the time limit
+    with "time_limit"; after :data:`~searchopt.budget.STALL_ROUNDS` rounds in which neither the
+    bound nor the incumbent moved by a hundredth of the tolerance with "feasible" and the reason
+    "stalled" (the bound stays the proven one).
+    """
     t0 = time.perf_counter()
     pr = md.problem
-    deadline = None if budget.time_limit is None else t0 + budget.time_limit
-    tol = max(budget.mip_rel_gap, 1e-6)
+    deadline = t0 + budget.time_limit
     best = start if start is not None else warm_start(pr, md.lt)
     best_ev = evaluate(pr, best)
     lam = best_ev.objective if md.rate else 0.0
     bound = md.total_w / (md.t_min if md.rate else 1.0)
-    status, it, reason = "feasible", 0, ""
+    status, it, reason, still = "feasible", 0, "", 0
     while True:
         it += 1
-        left = None if deadline is None else deadline - time.perf_counter()
-        if left is not None and left <= 0:
+        left = deadline - time.perf_counter()
+        if left <= 0:
             status = "time_limit"
             break
         backend.set_objective(md.c_reward - lam * md.c_time)
-        res = backend.solve(left, md.encode(best))
+        res = backend.solve(left, md.encode(best), *master_gaps(md, budget, lam))
         if res.status in ("error", "infeasible"):
             return SolveResult(name, "error" if res.status == "error" else "infeasible", best,
                                best_ev.objective, None, build_s, time.perf_counter() - t0,
                                {"reason": res.reason or res.status})
+        before = (bound, best_ev.objective)
         if res.bound is not None and math.isfinite(res.bound):
             bound = min(bound, md.rate_bound(lam, res.bound) if md.rate else res.bound)
         if res.values is not None:
@@ -386,10 +409,16 @@ def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s
         if res.status == "time_limit":
             status = "time_limit"
             break
-        if bound - best_ev.objective <= tol * max(abs(bound), 1e-12):
+        if budget.closed(best_ev.objective, bound):
             status = "optimal"
             break
-        cuts = md.oa_cuts(res.values) if res.values is not None else []
+        eps = 0.01 * budget.tolerance(bound)
+        moved = bound < before[0] - eps or best_ev.objective > before[1] + eps
+        still = 0 if moved else still + 1
+        if still >= STALL_ROUNDS:
+            reason = f"stalled: no bound or incumbent progress in {STALL_ROUNDS} rounds"
+            break
+        cuts = md.oa_cuts(res.values, budget.rel_gap) if res.values is not None else []
         if cuts:
             backend.add_rows(cuts)
         if md.rate and best_ev.objective > lam * (1.0 + 1e-12) + 1e-300:
@@ -400,7 +429,9 @@ def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s
         reason = "no progress (numerical tolerance)"
         break
     info: dict[str, object] = {"iterations": it, "cuts": md.cuts, "n_vars": md.n,
-                               "n_rows": len(md.rows), "slew_rows": md.n_slew_rows}
+                               "n_rows": len(md.rows), "slew_rows": md.n_slew_rows,
+                               "rel_gap_tol": budget.rel_gap, "abs_gap_tol": budget.abs_gap,
+                               "time_limit_s": budget.time_limit}
     if md.rate:
         info["lambda"] = lam
     if reason:

@@ -20,9 +20,9 @@ import time
 import numpy as np
 from ortools.sat.python import cp_model
 
+from ..budget import Budget
 from ..looks import build_looks
 from ..problem import HorizonProblem
-from ..registry import Budget
 from ..result import SolveResult
 from .common import Master, ModelData, Row, T, build_model, optimise, warm_start
 
@@ -77,7 +77,8 @@ class CpsatBackend:
         self.m.maximize(cp_model.LinearExpr.weighted_sum([self.vs[j] for j in nz],
                                                         ic[nz].astype(np.int64).tolist()))
 
-    def solve(self, time_limit: float | None, start: Array | None) -> Master:
+    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
+              abs_gap: float) -> Master:
         self.m.clear_hints()
         if start is not None:
             for j, (v, val) in enumerate(zip(self.vs, start, strict=True)):
@@ -86,10 +87,13 @@ class CpsatBackend:
         sol = cp_model.CpSolver()
         p = sol.parameters
         p.num_workers = 8 if self.budget.threads is None else max(1, self.budget.threads)
-        p.relative_gap_limit = self.budget.mip_rel_gap
+        p.relative_gap_limit = rel_gap
+        p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
         p.random_seed = self.budget.seed
-        if time_limit is not None:
-            p.max_time_in_seconds = max(time_limit, 1e-3)
+        p.log_search_progress = self.budget.log
+        p.max_time_in_seconds = max(time_limit, 1e-3)
+        for k, v in self.budget.options.items():
+            setattr(p, k, v)
         st = sol.solve(self.m)
         if st == cp_model.INFEASIBLE:
             return Master("infeasible", None, None, "the CP-SAT model is infeasible")

@@ -20,15 +20,16 @@ import numpy as np
 import pyomo.environ as pyo
 from pyomo.core.expr.numeric_expr import LinearExpression
 
+from ..budget import Budget
 from ..evaluate import evaluate
 from ..looks import build_looks
 from ..problem import HorizonProblem
-from ..registry import Budget
 from ..result import SolveResult
 from .common import Backend, Master, ModelData, Row, X, Z, build_model, optimise, warm_start
 
 Array = np.ndarray
 DEFAULT = "appsi_highs"
+FEAS_TOL = 1e-9
 _TIME_OPTION = {"cbc": "seconds", "glpk": "tmlim", "gurobi": "TimeLimit", "cplex": "timelimit",
                 "scip": "limits/time", "highs": "time_limit", "gurobi_direct": "TimeLimit"}
 logging.getLogger("pyomo.contrib.appsi").setLevel(logging.ERROR)
@@ -83,9 +84,13 @@ class PyomoBackend:
             self.opt: Any = Highs()
             self.opt.config.load_solution = False
             self.opt.config.stream_solver = False
-            self.opt.config.mip_gap = budget.mip_rel_gap
+            self.opt.config.stream_solver = budget.log
+            # HiGHS's default MIP feasibility tolerance (1e-6) lets an OA row t_g <= cut be
+            # violated by 1e-6 of detected mass, 7x the relative gap at a reward of 0.135: the
+            # loop then stalls with the bound 1e-6 above the objective (issue 9)
             self.opt.highs_options = {"threads": budget.threads or 1, "random_seed": budget.seed,
-                                      "output_flag": False}
+                                      "output_flag": budget.log,
+                                      "mip_feasibility_tolerance": FEAS_TOL, **budget.options}
         else:
             self.opt = pyo.SolverFactory(solver)
 
@@ -98,20 +103,25 @@ class PyomoBackend:
     def _values(self) -> Array:
         return np.array([v.value if v.value is not None else 0.0 for v in self.vs], float)
 
-    def solve(self, time_limit: float | None, start: Array | None) -> Master:
+    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
+              abs_gap: float) -> Master:
         if start is not None:
             for v, val in zip(self.vs, start, strict=True):
                 if not v.fixed:
                     v.set_value(float(val), skip_validation=True)
         if self.solver == DEFAULT:
+            # both gaps: HiGHS's default absolute gap (1e-6) alone would stop every rate
+            # objective (~1e-4) far from the relative tolerance (searchopt.budget)
+            self.opt.config.mip_gap = rel_gap
+            self.opt.highs_options["mip_abs_gap"] = abs_gap
             return self._solve_appsi(time_limit, start is not None)
         return self._solve_generic(time_limit, start is not None)
 
-    def _solve_appsi(self, time_limit: float | None, warm: bool) -> Master:
+    def _solve_appsi(self, time_limit: float, warm: bool) -> Master:
         from pyomo.contrib.appsi.base import TerminationCondition as TC
 
         t0 = time.perf_counter()
-        self.opt.config.time_limit = None if time_limit is None else max(time_limit, 1e-3)
+        self.opt.config.time_limit = max(time_limit, 1e-3)
         self.opt.config.warmstart = warm
         res = self.opt.solve(self.m)
         if warm and res.best_feasible_objective is not None:
@@ -121,9 +131,8 @@ class PyomoBackend:
             got = float(pyo.value(self.m.obj))
             if abs(got - res.best_feasible_objective) > 1e-9 * (1.0 + abs(got)):
                 self.opt.config.warmstart = False
-                if time_limit is not None:
-                    left = time_limit - (time.perf_counter() - t0)
-                    self.opt.config.time_limit = max(left, 1e-3)
+                left = time_limit - (time.perf_counter() - t0)
+                self.opt.config.time_limit = max(left, 1e-3)
                 self.opt._solver_model.clearSolver()
                 res = self.opt.solve(self.m)
         tc = res.termination_condition
@@ -139,11 +148,11 @@ class PyomoBackend:
         return Master("optimal" if tc == TC.optimal else "time_limit", vals,
                       None if bound is None else float(bound))
 
-    def _solve_generic(self, time_limit: float | None, warm: bool) -> Master:
+    def _solve_generic(self, time_limit: float, warm: bool) -> Master:
         from pyomo.opt import TerminationCondition as TC
 
         opts = {}
-        if time_limit is not None and self.solver in _TIME_OPTION:
+        if self.solver in _TIME_OPTION:
             opts[_TIME_OPTION[self.solver]] = max(time_limit, 1e-3)
         kw: dict[str, Any] = {"load_solutions": False, "options": opts}
         if warm and self.opt.warm_start_capable():

@@ -14,10 +14,10 @@ from dataclasses import replace
 
 import numpy as np
 
+from ..budget import Budget
 from ..evaluate import evaluate, plan_looks
 from ..plan import Plan
 from ..problem import HorizonProblem
-from ..registry import Budget
 from ..result import SolveResult
 from .milp import solve_with
 
@@ -28,9 +28,7 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     plans, build = [], 0.0
     statuses: list[str] = []
     for a in range(problem.n_agents):
-        left = None
-        if budget.time_limit is not None:
-            left = max(budget.time_limit - (time.perf_counter() - t0), 1e-3)
+        left = max(budget.time_limit - (time.perf_counter() - t0), 1e-3)
         sub = replace(problem, agents=(problem.agents[a],), fixed_epoch=fe, fixed_aim=fa,
                       fixed_pd=fp)
         res = solve_with(sub, replace(budget, time_limit=left), name="sequential-exact")
