@@ -26,11 +26,14 @@ def bench(pr: HorizonProblem, repeat: int, limit: float) -> dict[str, object]:
     row: dict[str, object] = {}
     for name, mod in (("milp", milp), ("cpsat", cpsat)):
         runs = [mod.solve(pr, Budget(time_limit=limit)) for _ in range(repeat)]
-        row[name] = {"status": [r.status for r in runs], "objective": runs[-1].objective,
-                     "bound": runs[-1].bound,
-                     "build_s": statistics.median(r.build_s for r in runs),
-                     "solve_s": statistics.median(r.solve_s for r in runs),
-                     "wall_s": statistics.median(r.wall_s for r in runs)}
+        row[name] = {
+            "status": [r.status for r in runs],
+            "objective": runs[-1].objective,
+            "bound": runs[-1].bound,
+            "build_s": statistics.median(r.build_s for r in runs),
+            "solve_s": statistics.median(r.solve_s for r in runs),
+            "wall_s": statistics.median(r.wall_s for r in runs),
+        }
     m, c = row["milp"], row["cpsat"]
     row["cpsat_over_milp"] = c["wall_s"] / max(m["wall_s"], 1e-9)  # type: ignore[index]
     return row
@@ -42,11 +45,17 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--library", action="store_true", help="also every library instance")
     a = ap.parse_args()
-    res: dict[str, object] = {"machine": {"platform": platform.platform(),
-                                          "python": platform.python_version(),
-                                          "cpu_count": os.cpu_count()}}
-    cases = {"paper-4a-h3-noslew": lambda: paper_problem(agents=4),
-             "paper-4a-h3-slew3": lambda: paper_problem(slew=3.0, agents=4)}
+    res: dict[str, object] = {
+        "machine": {
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+            "cpu_count": os.cpu_count(),
+        }
+    }
+    cases = {
+        "paper-4a-h3-noslew": lambda: paper_problem(agents=4),
+        "paper-4a-h3-slew3": lambda: paper_problem(slew=3.0, agents=4),
+    }
     if a.library:
         cases.update(instances())
     for name, build in cases.items():

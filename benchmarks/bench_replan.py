@@ -50,20 +50,27 @@ def replan_times(seeds: int, every: int = 6) -> dict:
                         t3 = time.perf_counter()
                         plan_gbmps(pr, name, lt)
                         t4 = time.perf_counter()
-                        rows[name].append({"graph_ms": 1e3 * (t1 - t0),
-                                           "problem_ms": 1e3 * (t2 - t1),
-                                           "looks_ms": 1e3 * (t3 - t2),
-                                           "plan_ms": 1e3 * (t4 - t3),
-                                           "total_ms": 1e3 * (t4 - t0)})
+                        rows[name].append(
+                            {
+                                "graph_ms": 1e3 * (t1 - t0),
+                                "problem_ms": 1e3 * (t2 - t1),
+                                "looks_ms": 1e3 * (t3 - t2),
+                                "plan_ms": 1e3 * (t4 - t3),
+                                "total_ms": 1e3 * (t4 - t0),
+                            }
+                        )
             done = sim.step()
             k += 1
-    return {name: {key: float(np.median([r[key] for r in rs])) for key in rs[0]} | {"n": len(rs)}
-            for name, rs in rows.items()}
+    return {
+        name: {key: float(np.median([r[key] for r in rs])) for key in rs[0]} | {"n": len(rs)}
+        for name, rs in rows.items()
+    }
 
 
 def mission_times(seeds: int) -> dict:
-    sc = load_scenario(SCENARIO).with_overrides(mission={"after_detection": "search",
-                                                         "duration_s": 3600.0})
+    sc = load_scenario(SCENARIO).with_overrides(
+        mission={"after_detection": "search", "duration_s": 3600.0}
+    )
     walls, replans = [], []
     for seed in range(seeds):
         t0 = time.perf_counter()
@@ -79,10 +86,15 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--out", default=str(Path(__file__).parent / "results" / "replan.json"))
     a = ap.parse_args()
-    res = {"machine": {"platform": platform.platform(), "cpus": os.cpu_count(),
-                       "python": platform.python_version()},
-           "replan_4_agents": replan_times(a.seeds),
-           "mission_1h_4_agents_coupled": mission_times(a.seeds)}
+    res = {
+        "machine": {
+            "platform": platform.platform(),
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+        },
+        "replan_4_agents": replan_times(a.seeds),
+        "mission_1h_4_agents_coupled": mission_times(a.seeds),
+    }
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(res, indent=1))
     print(json.dumps(res, indent=1))

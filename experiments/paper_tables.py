@@ -55,34 +55,50 @@ def main() -> None:
             rs = [r for r in runs if r["planner"] == p and r["agents"] == m]
             det = [r["t_detect_s"] for r in rs if r["detected"]]
             cens = [r["t_detect_s"] if r["detected"] else r["mission_s"] for r in rs]
-            rows.append({"planner": p, "agents": m, "runs": len(rs),
-                         "detected_frac": len(det) / len(rs),
-                         "t_detect_mean_detected": float(np.mean(det)) if det else None,
-                         "t_detect_mean_censored": float(np.mean(cens)),
-                         "reward_mean": float(np.mean([r["reward"] for r in rs])),
-                         "reward_sem": float(np.std([r["reward"] for r in rs]) / np.sqrt(len(rs))),
-                         "replan_ms_median": float(np.median([r["replan_ms_median"] for r in rs]))})
+            rows.append(
+                {
+                    "planner": p,
+                    "agents": m,
+                    "runs": len(rs),
+                    "detected_frac": len(det) / len(rs),
+                    "t_detect_mean_detected": float(np.mean(det)) if det else None,
+                    "t_detect_mean_censored": float(np.mean(cens)),
+                    "reward_mean": float(np.mean([r["reward"] for r in rs])),
+                    "reward_sem": float(np.std([r["reward"] for r in rs]) / np.sqrt(len(rs))),
+                    "replan_ms_median": float(np.median([r["replan_ms_median"] for r in rs])),
+                }
+            )
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    meta = {"seeds": a.seeds, "scenario": a.scenario, "wall_s": wall,
-            "machine": f"{platform.machine()} {platform.processor()} cpus={os.cpu_count()}",
-            "python": platform.python_version()}
+    meta = {
+        "seeds": a.seeds,
+        "scenario": a.scenario,
+        "wall_s": wall,
+        "machine": f"{platform.machine()} {platform.processor()} cpus={os.cpu_count()}",
+        "python": platform.python_version(),
+    }
     (out / "paper_tables.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=1))
-    lines = ["# Paper Tables 1 and 2, reproduced", "",
-             f"{a.seeds} seeds per cell, scenario `{Path(a.scenario).name}`, {meta['machine']}, "
-             f"{wall:.0f} s wall.", "",
-             "| planner | M | detected | mean T* (detected) | mean T* (undetected = mission) "
-             "| T*(M)/T*(1) | paper ratio | final CDP | paper CDP |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "# Paper Tables 1 and 2, reproduced",
+        "",
+        f"{a.seeds} seeds per cell, scenario `{Path(a.scenario).name}`, {meta['machine']}, "
+        f"{wall:.0f} s wall.",
+        "",
+        "| planner | M | detected | mean T* (detected) | mean T* (undetected = mission) "
+        "| T*(M)/T*(1) | paper ratio | final CDP | paper CDP |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for r in rows:
         base = next(x for x in rows if x["planner"] == r["planner"] and x["agents"] == 1)
         ratio = r["t_detect_mean_censored"] / base["t_detect_mean_censored"]
         pr = PAPER_T[r["agents"]] / PAPER_T[1] if r["agents"] in PAPER_T else float("nan")
         td = r["t_detect_mean_detected"]
-        lines.append(f"| {r['planner']} | {r['agents']} | {r['detected_frac']:.2f} | "
-                     f"{'-' if td is None else f'{td:.0f}'} | {r['t_detect_mean_censored']:.0f} | "
-                     f"{ratio:.2f} | {pr:.2f} | {r['reward_mean']:.3f} ± {r['reward_sem']:.3f} | "
-                     f"{PAPER_R.get(r['planner'], float('nan')):.2f} |")
+        lines.append(
+            f"| {r['planner']} | {r['agents']} | {r['detected_frac']:.2f} | "
+            f"{'-' if td is None else f'{td:.0f}'} | {r['t_detect_mean_censored']:.0f} | "
+            f"{ratio:.2f} | {pr:.2f} | {r['reward_mean']:.3f} ± {r['reward_sem']:.3f} | "
+            f"{PAPER_R.get(r['planner'], float('nan')):.2f} |"
+        )
     (out / "paper_tables.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -27,8 +27,9 @@ def gap_tolerance(bound: float, rel_gap: float = REL_GAP, abs_gap: float = ABS_G
     return max(abs_gap, rel_gap * abs(bound))
 
 
-def gap_closed(objective: float, bound: float, rel_gap: float = REL_GAP,
-               abs_gap: float = ABS_GAP) -> bool:
+def gap_closed(
+    objective: float, bound: float, rel_gap: float = REL_GAP, abs_gap: float = ABS_GAP
+) -> bool:
     """The gap test above."""
     return bound - objective <= gap_tolerance(bound, rel_gap, abs_gap)
 
@@ -52,8 +53,9 @@ class Budget:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.time_limit) and self.time_limit > 0):
-            raise ValueError(f"time_limit: must be a positive number of seconds, "
-                             f"got {self.time_limit}")
+            raise ValueError(
+                f"time_limit: must be a positive number of seconds, got {self.time_limit}"
+            )
         for name in ("rel_gap", "abs_gap"):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0):

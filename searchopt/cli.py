@@ -293,8 +293,10 @@ def cmd_solve(args: argparse.Namespace) -> int:
     if tl is None:
         tl = DEFAULT_TIME_LIMIT
         if REGISTRY[name].exact:
-            print(f"{PROG}: time limit {tl:g} s (the default; --time-limit SEC to change)",
-                  file=sys.stderr)
+            print(
+                f"{PROG}: time limit {tl:g} s (the default; --time-limit SEC to change)",
+                file=sys.stderr,
+            )
     if args.pyomo_solver is not None:
         if name != "milp":
             raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")

@@ -100,8 +100,11 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
             seg_node.append(np.full(k, n))
     sa, sb, sn = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(seg_node)
     box = np.array([pr.grid.width, pr.grid.height])
-    idx: BinIndex = _cached(pr, "for-elements", lambda: BinIndex(pts, np.zeros(len(pts), int),
-                                                               1.5 * r, np.zeros(2), box))
+    idx: BinIndex = _cached(
+        pr,
+        "for-elements",
+        lambda: BinIndex(pts, np.zeros(len(pts), int), 1.5 * r, np.zeros(2), box),
+    )
     qi, pj = idx.query((sa + sb) / 2, np.zeros(len(sa), int))
     d = sb[qi] - sa[qi]
     t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)

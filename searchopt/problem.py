@@ -300,8 +300,7 @@ class HorizonProblem:
                     [r.epochs.tolist() for r in self.routes(a)] for a in range(self.n_agents)
                 ],
                 "route_uav": [
-                    [r.uav.tolist() for r in self.routes(a)]
-                    for a in range(self.n_agents)
+                    [r.uav.tolist() for r in self.routes(a)] for a in range(self.n_agents)
                 ],
             },
         }

@@ -37,17 +37,27 @@ def tiny_graph(scale: float = 1.0) -> Graph:
 def agent_states(scale: float = 1.0) -> list[AgentState]:
     s = scale
     return [
-        AgentState((0.5 * s, 0.5 * s), (0,), None),        # at v0, nothing committed ahead
-        AgentState((3.5 * s, 2.0 * s), (4,), 2),           # mid-edge 2 -> 4
-        AgentState((1.25 * s, 0.5 * s), (1, 3), 0),        # mid-edge 0 -> 1, committed 1 -> 3
+        AgentState((0.5 * s, 0.5 * s), (0,), None),  # at v0, nothing committed ahead
+        AgentState((3.5 * s, 2.0 * s), (4,), 2),  # mid-edge 2 -> 4
+        AgentState((1.25 * s, 0.5 * s), (1, 3), 0),  # mid-edge 0 -> 1, committed 1 -> 3
     ]
 
 
-def make_problem(seed: int = 0, n_agents: int = 1, n_particles: int = 4, horizon: int = 2,
-                 scale: float = 1.0, objective: str = "reward", slew: float | None = None,
-                 falloff: float = 0.0, n_weighted_cells: int | None = None,
-                 n_fixed: int = 0, p_detect: float = 0.8, speed: float = 0.05,
-                 last_aim: bool = False) -> HorizonProblem:
+def make_problem(
+    seed: int = 0,
+    n_agents: int = 1,
+    n_particles: int = 4,
+    horizon: int = 2,
+    scale: float = 1.0,
+    objective: str = "reward",
+    slew: float | None = None,
+    falloff: float = 0.0,
+    n_weighted_cells: int | None = None,
+    n_fixed: int = 0,
+    p_detect: float = 0.8,
+    speed: float = 0.05,
+    last_aim: bool = False,
+) -> HorizonProblem:
     """A random tiny problem on the 6-vertex graph (step = 0.75 km: two epochs per 1.5 km)."""
     rng = np.random.default_rng(seed)
     w, h = 4.0 * scale, 4.0 * scale
@@ -75,10 +85,20 @@ def make_problem(seed: int = 0, n_agents: int = 1, n_particles: int = 4, horizon
     return HorizonProblem(
         grid=grid,
         sensor=SensorModel(0.75, 3.0, p_detect, falloff, 15.0, slew),
-        speed=speed, horizon=horizon, objective=objective, graph=tiny_graph(scale),
-        agents=tuple(agents), cell_w=cell_w, part_w=part_w, part_pos=pos,
-        part_track=np.arange(n_particles) % 2, fixed_epoch=fe, fixed_aim=fa, fixed_pd=fp,
-        meta={"test": seed})
+        speed=speed,
+        horizon=horizon,
+        objective=objective,
+        graph=tiny_graph(scale),
+        agents=tuple(agents),
+        cell_w=cell_w,
+        part_w=part_w,
+        part_pos=pos,
+        part_track=np.arange(n_particles) % 2,
+        fixed_epoch=fe,
+        fixed_aim=fa,
+        fixed_pd=fp,
+        meta={"test": seed},
+    )
 
 
 # ---- independent reference implementations ---------------------------------------------------
@@ -164,8 +184,8 @@ def ref_evaluate(pr: HorizonProblem, plan: Plan) -> tuple[float, list[float], fl
                 continue
             p = ref_pd(pr, uavs[k], q)
             for i in ref_covered(pr, epochs[k], q):
-                got += p * u[i]          # task reward (11)
-                u[i] *= 1.0 - p          # update (12)
+                got += p * u[i]  # task reward (11)
+                u[i] *= 1.0 - p  # update (12)
         agent_r.append(got)
     return sum(agent_r), agent_r, time
 
@@ -175,13 +195,17 @@ def random_aim(pr: HorizonProblem, rng: np.random.Generator, uav) -> tuple[float
     r = pr.sensor.r_for
     while True:
         q = np.asarray(uav) + rng.uniform(-r, r, 2)
-        if (math.dist(q, uav) <= r * 0.999 and 0 <= q[0] <= pr.grid.width
-                and 0 <= q[1] <= pr.grid.height):
+        if (
+            math.dist(q, uav) <= r * 0.999
+            and 0 <= q[0] <= pr.grid.width
+            and 0 <= q[1] <= pr.grid.height
+        ):
             return (float(q[0]), float(q[1]))
 
 
-def random_plan(pr: HorizonProblem, rng: np.random.Generator, p_idle: float = 0.3,
-                on_elements: bool = True) -> Plan:
+def random_plan(
+    pr: HorizonProblem, rng: np.random.Generator, p_idle: float = 0.3, on_elements: bool = True
+) -> Plan:
     """Random feasible plan (no slew limit): random path, aims at elements or random points."""
     agents = []
     centres = ref_centres(pr)
@@ -195,8 +219,11 @@ def random_plan(pr: HorizonProblem, rng: np.random.Generator, p_idle: float = 0.
                 aims.append(None)
                 continue
             opts = [c for c in centres if math.dist(c, uav) <= pr.sensor.r_for * 0.999]
-            opts += [tuple(map(float, pr.part_pos[epochs[k], j])) for j in range(len(pr.part_w))
-                     if math.dist(pr.part_pos[epochs[k], j], uav) <= pr.sensor.r_for * 0.999]
+            opts += [
+                tuple(map(float, pr.part_pos[epochs[k], j]))
+                for j in range(len(pr.part_w))
+                if math.dist(pr.part_pos[epochs[k], j], uav) <= pr.sensor.r_for * 0.999
+            ]
             if on_elements and opts and rng.random() < 0.7:
                 aims.append(opts[int(rng.integers(len(opts)))])
             else:

@@ -24,8 +24,14 @@ def ref_centres(g: GridSpec):
     return [((ix + 0.5) * dx, (iy + 0.5) * dy) for iy in range(ny) for ix in range(nx)]
 
 
-def make_belief(seed: int, kind: str = "random_walk", noise: float = 0.01,
-                n_p: int = 30, speed: float = 0.0, grid_mass: float = 0.4) -> Belief:
+def make_belief(
+    seed: int,
+    kind: str = "random_walk",
+    noise: float = 0.01,
+    n_p: int = 30,
+    speed: float = 0.0,
+    grid_mass: float = 0.4,
+) -> Belief:
     rng = np.random.default_rng(seed)
     g = GridSpec(W, H, CELL)
     w_grid = np.full(g.n, grid_mass / g.n)
@@ -53,8 +59,11 @@ def test_cells_within_matches_brute_force(x, y, r):
     got = set(ci.tolist())
     assert len(got) == len(ci)  # no duplicates
     # exact up to centres lying on the circle
-    assert {i for i in want if math.dist(ref_centres(g)[i], (x, y)) < r - 1e-9} <= got <= {
-        i for i, c in enumerate(ref_centres(g)) if math.dist(c, (x, y)) <= r + 1e-9}
+    assert (
+        {i for i in want if math.dist(ref_centres(g)[i], (x, y)) < r - 1e-9}
+        <= got
+        <= {i for i, c in enumerate(ref_centres(g)) if math.dist(c, (x, y)) <= r + 1e-9}
+    )
     assert np.all(pi == 0)
 
 
@@ -73,9 +82,13 @@ def test_reflection_by_hand():
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.sampled_from(["static", "random_walk", "ncv"]), st.floats(0.0, 0.5),
-       st.floats(0.0, 0.3), st.integers(0, 10_000),
-       st.lists(st.floats(1.0, 200.0), min_size=1, max_size=6))
+@given(
+    st.sampled_from(["static", "random_walk", "ncv"]),
+    st.floats(0.0, 0.5),
+    st.floats(0.0, 0.3),
+    st.integers(0, 10_000),
+    st.lists(st.floats(1.0, 200.0), min_size=1, max_size=6),
+)
 def test_particles_stay_in_region(kind, noise, speed, seed, dts):
     b = make_belief(seed, kind, noise, speed=speed)
     rng = np.random.default_rng(seed)
@@ -97,13 +110,17 @@ def test_predict_is_one_fixed_draw():
 
 
 # ---- no-detection updates (eqs 7-10) and CDP --------------------------------------------------
-looks = st.lists(st.tuples(st.floats(0, W), st.floats(0, H), st.floats(0.05, 1.0)),
-                 min_size=0, max_size=3)
+looks = st.lists(
+    st.tuples(st.floats(0, W), st.floats(0, H), st.floats(0.05, 1.0)), min_size=0, max_size=3
+)
 
 
 @settings(max_examples=50, deadline=None)
-@given(st.sampled_from(["static", "random_walk", "ncv"]), st.integers(0, 10_000),
-       st.lists(st.tuples(looks, st.floats(0.0, 60.0)), min_size=1, max_size=6))
+@given(
+    st.sampled_from(["static", "random_walk", "ncv"]),
+    st.integers(0, 10_000),
+    st.lists(st.tuples(looks, st.floats(0.0, 60.0)), min_size=1, max_size=6),
+)
 def test_no_detection_updates(kind, seed, ops):
     b = make_belief(seed, kind, 0.02, speed=0.01)
     rng = np.random.default_rng(seed)
@@ -116,7 +133,7 @@ def test_no_detection_updates(kind, seed, ops):
     for lk, dt in ops:
         aims = np.array([[x, y] for x, y, _ in lk]).reshape(-1, 2)
         pds = np.array([p for _, _, p in lk])
-        for (x, y, p) in lk:
+        for x, y, p in lk:
             for i, c in enumerate(cen):
                 if math.dist(c, (x, y)) <= r:
                     ug[i] *= 1 - p
@@ -125,10 +142,10 @@ def test_no_detection_updates(kind, seed, ops):
                     up[j] *= 1 - p
         b.update_no_detection(aims, pds, r)
         tot = ug.sum() + up.sum()
-        assert b.total == pytest.approx(n0, rel=1e-9)                  # eq (1)
+        assert b.total == pytest.approx(n0, rel=1e-9)  # eq (1)
         np.testing.assert_allclose(b.w_grid, ug * n0 / tot, rtol=1e-8, atol=1e-15)  # (9)-(10)
         np.testing.assert_allclose(b.w_part, up * n0 / tot, rtol=1e-8, atol=1e-15)  # (7)-(8)
-        assert b.cdp == pytest.approx(1 - tot / n0, abs=1e-9)          # unnormalised mass
+        assert b.cdp == pytest.approx(1 - tot / n0, abs=1e-9)  # unnormalised mass
         cdp.append(b.cdp)
         b.propagate(dt, rng)
         assert np.all((b.pos >= 0) & (b.pos <= [W, H]))
@@ -138,8 +155,15 @@ def test_no_detection_updates(kind, seed, ops):
 
 def test_no_detection_by_hand():
     g = GridSpec(4.0, 4.0, CELL)  # 3 x 3 cells
-    b = Belief(g, np.full(9, 0.5 / 9), np.array([[0.7, 0.7], [3.0, 3.0]]), np.zeros((2, 2)),
-               np.array([0.25, 0.25]), np.array([0, 1]), Motion())
+    b = Belief(
+        g,
+        np.full(9, 0.5 / 9),
+        np.array([[0.7, 0.7], [3.0, 3.0]]),
+        np.zeros((2, 2)),
+        np.array([0.25, 0.25]),
+        np.array([0, 1]),
+        Motion(),
+    )
     b.update_no_detection(np.array([[2 / 3, 2 / 3]]), np.array([0.8]), 0.75)
     # removed mass: 0.8 * (0.5/9 + 0.25) = 0.24444; remaining 0.75556
     rem = 1 - 0.8 * (0.5 / 9 + 0.25)
@@ -151,8 +175,12 @@ def test_no_detection_by_hand():
 
 # ---- detection ---------------------------------------------------------------------------------
 @settings(max_examples=30, deadline=None)
-@given(st.integers(0, 10_000), st.floats(0, W), st.floats(0, H),
-       st.one_of(st.just(0.0), st.floats(1e-6, 1.0)))
+@given(
+    st.integers(0, 10_000),
+    st.floats(0, W),
+    st.floats(0, H),
+    st.one_of(st.just(0.0), st.floats(1e-6, 1.0)),
+)
 def test_update_detection(seed, x, y, grid_mass):
     b = make_belief(seed, "random_walk", 0.01, n_p=40, grid_mass=grid_mass)
     rng = np.random.default_rng(seed)
@@ -162,20 +190,21 @@ def test_update_detection(seed, x, y, grid_mass):
     grid_in = sum(b.w_grid[i] for i, c in enumerate(cen) if math.dist(c, (x, y)) <= r)
     part_in = sum(b.w_part[j] for j in range(len(b.pos)) if math.dist(b.pos[j], aim) <= r)
     old_tracks = set(b.track.tolist())
-    n_old_in = sum(1 for j in range(len(b.pos))
-                   if math.dist(b.pos[j], aim) <= r and b.w_part[j] > 0)
+    n_old_in = sum(
+        1 for j in range(len(b.pos)) if math.dist(b.pos[j], aim) <= r and b.w_part[j] > 0
+    )
     b.update_detection(aim, 0.8, r, rng, n_new=50)
     if grid_in + part_in == 0:  # nothing could have been seen: only check the flags
         assert b.detected and b.cdp == 1.0
         return
     assert b.total == pytest.approx(1.0)
-    assert np.all(b.w_grid == 0)                         # all mass now in tracks inside FOV
+    assert np.all(b.w_grid == 0)  # all mass now in tracks inside FOV
     assert np.all(np.hypot(*(b.pos - aim).T) <= r + 1e-9)
     assert np.all((b.pos >= 0) & (b.pos <= [W, H]))
     assert b.detected and b.cdp == 1.0
     new = sorted(set(b.track.tolist()) - old_tracks)
     if grid_in > 0:
-        assert len(new) == 1 and new[0] > max(old_tracks)    # a new track from the grid mass
+        assert len(new) == 1 and new[0] > max(old_tracks)  # a new track from the grid mass
         m = b.track == new[0]
         assert m.sum() == 50
         assert b.w_part[m].sum() == pytest.approx(grid_in / (grid_in + part_in))
@@ -185,12 +214,19 @@ def test_update_detection(seed, x, y, grid_mass):
 
 
 def test_from_scenario_mass_and_containment():
-    sc = Scenario.model_validate({
-        "region": {"width_km": 20.0, "height_km": 20.0},
-        "prior": {"grid_mass": 0.3, "clusters": [
-            {"mean_km": [19.5, 19.5], "sigma_km": 3.0, "weight": 1.0, "particles": 200},
-            {"mean_km": [2.0, 5.0], "sigma_km": 1.0, "weight": 3.0, "particles": 100}]},
-        "uav": {"starts": [[1.0, 1.0]]}})
+    sc = Scenario.model_validate(
+        {
+            "region": {"width_km": 20.0, "height_km": 20.0},
+            "prior": {
+                "grid_mass": 0.3,
+                "clusters": [
+                    {"mean_km": [19.5, 19.5], "sigma_km": 3.0, "weight": 1.0, "particles": 200},
+                    {"mean_km": [2.0, 5.0], "sigma_km": 1.0, "weight": 3.0, "particles": 100},
+                ],
+            },
+            "uav": {"starts": [[1.0, 1.0]]},
+        }
+    )
     b = Belief.from_scenario(sc, np.random.default_rng(0))
     assert b.total == pytest.approx(1.0)
     assert b.w_grid.sum() == pytest.approx(0.3)
@@ -230,13 +266,17 @@ def test_random_walk_spread_is_noise_sqrt_t():
 def test_ncv_motion():
     m, pos, vel, rng = _far_from_walls("ncv", 0.0, 0.02, n=50)
     pred = m.paths(pos, vel, np.array([0.0, 15.0, 150.0]), rng)
-    np.testing.assert_allclose(pred[2], pos + 150.0 * vel)   # no noise: straight lines
+    np.testing.assert_allclose(pred[2], pos + 150.0 * vel)  # no noise: straight lines
     m2, pos, vel, rng = _far_from_walls("ncv", 1e-4, 0.0)
     v = vel.copy()
-    m2.step(pos, v, 400.0, rng)                               # velocity noise ~ N(0, q^2 t)
+    m2.step(pos, v, 400.0, rng)  # velocity noise ~ N(0, q^2 t)
     np.testing.assert_allclose(v.std(axis=0), 1e-4 * 20.0, rtol=0.03)
     # reflected NCV prediction by hand: x = 0.1 - 0.02 * 10 = -0.1 -> 0.1
     m3 = Motion("ncv", 0.0, 4.0, 4.0)
-    pred = m3.paths(np.array([[0.1, 2.0]]), np.array([[-0.02, 0.0]]), np.array([10.0, 30.0]),
-                    np.random.default_rng(0))
+    pred = m3.paths(
+        np.array([[0.1, 2.0]]),
+        np.array([[-0.02, 0.0]]),
+        np.array([10.0, 30.0]),
+        np.random.default_rng(0),
+    )
     np.testing.assert_allclose(pred[:, 0], [[0.1, 2.0], [0.5, 2.0]])

@@ -26,9 +26,17 @@ def test_gap_test_by_hand() -> None:
     assert (REL_GAP, ABS_GAP) == (Budget().rel_gap, Budget().abs_gap)
 
 
-@pytest.mark.parametrize("bad", [{"time_limit": 0}, {"time_limit": math.inf},
-                                 {"time_limit": math.nan}, {"rel_gap": -1e-6},
-                                 {"abs_gap": math.nan}, {"threads": 0}])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"time_limit": 0},
+        {"time_limit": math.inf},
+        {"time_limit": math.nan},
+        {"rel_gap": -1e-6},
+        {"abs_gap": math.nan},
+        {"threads": 0},
+    ],
+)
 def test_budget_rejects_bad_values(bad: dict[str, float]) -> None:
     with pytest.raises(ValueError):
         Budget(**bad)  # type: ignore[arg-type]
@@ -46,8 +54,9 @@ class StuckBackend:
     def add_rows(self, rows: list[object]) -> None:
         pass
 
-    def solve(self, time_limit: float, start: np.ndarray | None, rel_gap: float,
-              abs_gap: float) -> Master:
+    def solve(
+        self, time_limit: float, start: np.ndarray | None, rel_gap: float, abs_gap: float
+    ) -> Master:
         self.calls += 1
         assert start is not None
         v = start.copy()

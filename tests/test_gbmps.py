@@ -47,8 +47,7 @@ def _brute_best_cells(pr, a, path):
     epochs, uavs, _ = ref_route(pr, a, path)
     cen = ref_centres(pr)
     weighted = [i for i in range(len(cen)) if pr.cell_w[i] > 0]
-    opts = [[None] + [i for i in weighted if math.dist(cen[i], q) <= pr.sensor.r_for]
-            for q in uavs]
+    opts = [[None] + [i for i in weighted if math.dist(cen[i], q) <= pr.sensor.r_for] for q in uavs]
     p = pr.sensor.p_detect
     best = 0.0
     for combo in itertools.product(*opts):
@@ -63,8 +62,14 @@ def _brute_best_cells(pr, a, path):
 @pytest.mark.parametrize("seed", range(6))
 def test_assignment_equals_brute_force(seed):
     rng = np.random.default_rng(seed)
-    pr = make_problem(seed, n_particles=0, n_weighted_cells=int(rng.integers(2, 4)), horizon=2,
-                      scale=1.5, p_detect=float(rng.uniform(0.3, 0.95)))
+    pr = make_problem(
+        seed,
+        n_particles=0,
+        n_weighted_cells=int(rng.integers(2, 4)),
+        horizon=2,
+        scale=1.5,
+        p_detect=float(rng.uniform(0.3, 0.95)),
+    )
     lt = build_looks(pr)
     u0 = lt.w.copy()
     for r, route in enumerate(pr.routes(0)):
@@ -90,8 +95,7 @@ def test_assignment_on_route_without_epochs():
 def test_assignment_not_applicable_when_tasks_overlap():
     pr = make_problem(0, n_particles=6, scale=1.0)  # particles: a task covers several elements
     lt = build_looks(pr)
-    assert not any(assignment_applies(lt, lt.route_slots(0, r))
-                   for r in range(len(pr.routes(0))))
+    assert not any(assignment_applies(lt, lt.route_slots(0, r)) for r in range(len(pr.routes(0))))
     pr2 = make_problem(0, n_particles=0, slew=1.0)
     lt2 = build_looks(pr2)
     assert not assignment_applies(lt2, lt2.route_slots(0, 0))
@@ -122,8 +126,10 @@ def test_improve_never_decreases(seed):
                 for k, c in enumerate(new):  # each task stays in its own epoch's slot
                     s = slots[k]
                     assert c == -1 or lt.slot_ptr[s] <= c < lt.slot_ptr[s + 1]
-                plan = [AgentPlan(pr.routes(b)[0].path, (None,) * len(pr.routes(b)[0].epochs))
-                        for b in range(2)]
+                plan = [
+                    AgentPlan(pr.routes(b)[0].path, (None,) * len(pr.routes(b)[0].epochs))
+                    for b in range(2)
+                ]
                 plan[a] = _plan_from_choice(lt, a, r, new)
                 ev = evaluate(pr, Plan(tuple(plan)))  # feasible (slew too) and same value
                 assert ev.agent_reward[a] == pytest.approx(after, rel=1e-9, abs=1e-12)
@@ -150,9 +156,17 @@ def test_improve_reaches_single_change_local_optimum():
 @pytest.mark.parametrize("seed", range(6))
 def test_tree_greedy_rewards_match_evaluate(seed):
     slew = None if seed % 3 else 1.0
-    pr = make_problem(seed, n_agents=1, n_particles=5, horizon=2 + seed % 2, scale=1.4,
-                      n_fixed=seed % 3, slew=slew, falloff=0.3 * (seed % 2),
-                      last_aim=slew is not None)
+    pr = make_problem(
+        seed,
+        n_agents=1,
+        n_particles=5,
+        horizon=2 + seed % 2,
+        scale=1.4,
+        n_fixed=seed % 3,
+        slew=slew,
+        falloff=0.3 * (seed % 2),
+        last_aim=slew is not None,
+    )
     lt = build_looks(pr)
     rewards, choices = tree_greedy(lt, 0, lt.w.copy())
     assert len(rewards) == len(pr.routes(0))
@@ -208,14 +222,17 @@ def _time(pr, a, path):
 @pytest.mark.parametrize("objective", ["rate", "reward"])
 @pytest.mark.parametrize("seed", range(4))
 def test_decoupled_picks_best_for_path(seed, objective):
-    pr = make_problem(seed, n_agents=3, n_particles=6, scale=2.0, objective=objective,
-                      n_fixed=seed % 2)
+    pr = make_problem(
+        seed, n_agents=3, n_particles=6, scale=2.0, objective=objective, n_fixed=seed % 2
+    )
     plan = plan_gbmps(pr, "decoupled")
     u = ref_weights(pr)
     for a, ap in enumerate(plan.agents):
+
         def score(path, a=a):
             s = _ref_for_reward(pr, a, path, u)
             return s / _time(pr, a, path) if objective == "rate" else s
+
         best = max(score(p) for p in pr.candidate_paths(a))
         assert score(ap.path) == pytest.approx(best, rel=1e-9, abs=1e-15)
         _apply_plan(pr, a, ap, u)  # agent a+1 is conditioned on agent a's schedule (eq 15)
@@ -231,8 +248,9 @@ def test_decoupled_by_hand():
 @pytest.mark.parametrize("objective", ["rate", "reward"])
 @pytest.mark.parametrize("seed", range(4))
 def test_coupled_picks_best_greedy_path(seed, objective):
-    pr = make_problem(seed, n_agents=2, n_particles=6, scale=2.0, objective=objective,
-                      n_fixed=seed % 2)
+    pr = make_problem(
+        seed, n_agents=2, n_particles=6, scale=2.0, objective=objective, n_fixed=seed % 2
+    )
     lt = build_looks(pr)
     plan = plan_gbmps(pr, "coupled")
     # replay the sequential conditioning independently of the planner's u
@@ -244,8 +262,9 @@ def test_coupled_picks_best_greedy_path(seed, objective):
                 if q is not None:
                     s = lt.route_slots(b, [r.path for r in pr.routes(b)].index(bp.path))[k]
                     lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
-                    c = lo + int(np.flatnonzero(np.all(np.isclose(lt.cand_aim[lo:hi], q),
-                                                       axis=1))[0])
+                    c = lo + int(
+                        np.flatnonzero(np.all(np.isclose(lt.cand_aim[lo:hi], q), axis=1))[0]
+                    )
                     lt.apply(lt_u, c)
         rewards, _ = tree_greedy(lt, a, lt_u)
         times = np.array([_time(pr, a, r.path) for r in pr.routes(a)])
@@ -266,8 +285,9 @@ def test_coupled_picks_best_greedy_path(seed, objective):
 
 def test_coupled_exact_on_one_element_tasks():
     # without particles every task covers one cell: the coupled schedule is the assignment optimum
-    pr = make_problem(3, n_particles=0, n_weighted_cells=3, horizon=2, scale=1.5,
-                      objective="reward")
+    pr = make_problem(
+        3, n_particles=0, n_weighted_cells=3, horizon=2, scale=1.5, objective="reward"
+    )
     plan = plan_gbmps(pr, "coupled")
     ap = plan.agents[0]
     assert evaluate(pr, plan).reward == pytest.approx(_brute_best_cells(pr, 0, ap.path))

@@ -18,9 +18,14 @@ def config(seed: int) -> dict[str, object]:
     agents = 1 + seed % 3
     rate = (seed // 2) % 2 == 1
     # varying P_D only with "reward": OA cuts inside Dinkelbach converge slowly (models/README)
-    return {"agents": agents, "horizon": 1 if agents == 3 else 1 + (seed // 3) % 2,
-            "slew": 0.6 if seed % 2 else None, "objective": "rate" if rate else "reward",
-            "moving": seed % 5 == 0, "falloff": 0.4 if seed % 7 == 0 and not rate else 0.0}
+    return {
+        "agents": agents,
+        "horizon": 1 if agents == 3 else 1 + (seed // 3) % 2,
+        "slew": 0.6 if seed % 2 else None,
+        "objective": "rate" if rate else "reward",
+        "moving": seed % 5 == 0,
+        "falloff": 0.4 if seed % 7 == 0 and not rate else 0.0,
+    }
 
 
 def tiny(seed: int):  # type: ignore[no-untyped-def]
@@ -50,8 +55,11 @@ def test_bruteforce_milp_cpsat_agree(seed: int) -> None:
     for r in (m, c):
         assert r.plan is not None and close(evaluate(pr, r.plan).objective, r.objective)
         assert r.bound is not None and r.bound >= best.objective * (1 - REL)
-    others = [solve_gbmps(pr, "coupled", "coupled"), solve_gbmps(pr, "decoupled", "decoupled"),
-              sequential.solve(pr, Budget())]
+    others = [
+        solve_gbmps(pr, "coupled", "coupled"),
+        solve_gbmps(pr, "decoupled", "decoupled"),
+        sequential.solve(pr, Budget()),
+    ]
     for o in others:
         assert o.plan is not None
         assert evaluate(pr, o.plan).objective <= best.objective * (1 + REL) + 1e-12, o.solver

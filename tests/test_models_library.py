@@ -15,9 +15,15 @@ from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget, get, solver_names
 
 INST = Path(__file__).resolve().parents[1] / "models" / "instances"
-FAST = ["tiny-1a-h1-reward", "tiny-2a-h1-rate", "tiny-2a-h2-slew-reward",
-        "tiny-3a-h1-moving-rate", "tiny-1a-h3-falloff-reward", "small-1a-h2-rate",
-        "small-2a-h1-reward"]
+FAST = [
+    "tiny-1a-h1-reward",
+    "tiny-2a-h1-rate",
+    "tiny-2a-h2-slew-reward",
+    "tiny-3a-h1-moving-rate",
+    "tiny-1a-h3-falloff-reward",
+    "small-1a-h2-rate",
+    "small-2a-h1-reward",
+]
 
 
 def optima() -> dict[str, dict[str, str]]:

@@ -30,10 +30,13 @@ def test_candidate_paths_by_hand():
 
 
 def test_uturn_only_at_dead_end():
-    g = Graph(np.array([[0.5, 0.5], [2.0, 0.5], [3.5, 0.5]]), np.array([[0, 1], [1, 2]]),
-              np.ones(3, bool), "line")
-    pr = replace(make_problem(0), graph=g, horizon=3,
-                 agents=(AgentState((0.5, 0.5), (0,), None),))
+    g = Graph(
+        np.array([[0.5, 0.5], [2.0, 0.5], [3.5, 0.5]]),
+        np.array([[0, 1], [1, 2]]),
+        np.ones(3, bool),
+        "line",
+    )
+    pr = replace(make_problem(0), graph=g, horizon=3, agents=(AgentState((0.5, 0.5), (0,), None),))
     # 0 -> 1 -> 2 is forced; 2 is a dead end so the U-turn back to 1 is the only way on
     assert pr.candidate_paths(0) == [(0, 1, 2, 1)]
     pr2 = replace(pr, horizon=2, agents=(AgentState((0.5, 0.5), (1,), 0),))
@@ -51,8 +54,9 @@ def test_no_uturns_on_tiny_graph_horizon_3():
                 assert pr.graph.has_edge(u, v)
             for i in range(2, len(p)):
                 assert p[i] != p[i - 2]  # every vertex of this graph has degree >= 2
-        prev = pr.agents[a].committed[-2] if len(pr.agents[a].committed) > 1 \
-            else pr.agents[a].previous
+        prev = (
+            pr.agents[a].committed[-2] if len(pr.agents[a].committed) > 1 else pr.agents[a].previous
+        )
         assert all(p[1] != prev for p in paths)
 
 
@@ -65,8 +69,10 @@ def test_route_epochs_and_uav_by_hand():
     assert r.length_km == pytest.approx(3.0)
     r = pr.route_for(0, (0, 5, 3))  # 3 km north, then 2.1213 km along (+1, -1)/sqrt(2)
     assert r.epochs.tolist() == list(range(7))
-    np.testing.assert_allclose(r.uav[4:], [[0.5, 3.5], [0.5 + 0.75 * S2, 3.5 - 0.75 * S2],
-                                           [0.5 + 1.5 * S2, 3.5 - 1.5 * S2]])
+    np.testing.assert_allclose(
+        r.uav[4:],
+        [[0.5, 3.5], [0.5 + 0.75 * S2, 3.5 - 0.75 * S2], [0.5 + 1.5 * S2, 3.5 - 1.5 * S2]],
+    )
     assert pr.flight_time(0, (0, 5, 3)) == pytest.approx((3.0 + 1.5 * math.sqrt(2)) / 0.05)
     # agent 2: committed polyline (1.25,.5) -> v1 -> v3 is 2.25 km: root epochs 0, 1, 2
     nodes = pr.nodes(2)
@@ -99,8 +105,13 @@ def test_half_open_edges_and_shared_prefixes():
 def test_routes_match_independent_geometry(seed):
     rng = np.random.default_rng(seed)
     speed = float(rng.uniform(0.02, 0.09))
-    pr = make_problem(seed, n_agents=3, horizon=int(rng.integers(1, 4)), speed=speed,
-                      scale=float(rng.uniform(0.8, 1.3)))
+    pr = make_problem(
+        seed,
+        n_agents=3,
+        horizon=int(rng.integers(1, 4)),
+        speed=speed,
+        scale=float(rng.uniform(0.8, 1.3)),
+    )
     for a in range(3):
         assert [r.path for r in pr.routes(a)] == pr.candidate_paths(a)
         for r in pr.routes(a):
@@ -118,8 +129,10 @@ def test_routes_match_independent_geometry(seed):
                 if j:
                     assert nodes[n].parent == r.nodes[j - 1]
                 step = pr.step_km
-                assert all(nodes[n].start_km - 1e-9 <= e * step < nodes[n].end_km + 1e-9
-                           for e in nodes[n].epochs)
+                assert all(
+                    nodes[n].start_km - 1e-9 <= e * step < nodes[n].end_km + 1e-9
+                    for e in nodes[n].epochs
+                )
 
 
 def test_validation_errors():
@@ -140,15 +153,21 @@ def _roundtrip(pr: HorizonProblem) -> HorizonProblem:
 
 @pytest.mark.parametrize("seed", range(3))
 def test_json_round_trip_preserves_everything(seed, tmp_path):
-    pr = make_problem(seed, n_agents=3, n_fixed=3, slew=2.5, falloff=0.3, last_aim=True,
-                      objective="rate")
+    pr = make_problem(
+        seed, n_agents=3, n_fixed=3, slew=2.5, falloff=0.3, last_aim=True, objective="rate"
+    )
     pr = replace(pr, t0=123.0)
     path = tmp_path / "p.json"
     pr.save(path)
     for q in (_roundtrip(pr), HorizonProblem.load(path)):
         assert q.grid == pr.grid and q.sensor == pr.sensor
-        assert (q.speed, q.horizon, q.objective, q.t0, q.meta) == \
-            (pr.speed, pr.horizon, pr.objective, pr.t0, pr.meta)
+        assert (q.speed, q.horizon, q.objective, q.t0, q.meta) == (
+            pr.speed,
+            pr.horizon,
+            pr.objective,
+            pr.t0,
+            pr.meta,
+        )
         assert q.agents == pr.agents
         np.testing.assert_array_equal(q.graph.positions, pr.graph.positions)
         np.testing.assert_array_equal(q.graph.edges, pr.graph.edges)
@@ -173,8 +192,9 @@ def test_json_round_trip_preserves_everything(seed, tmp_path):
     # the derived section is what a JSON reader can check against
     d = pr.to_dict()
     for a in range(3):
-        for path_, ep in zip(d["derived"]["candidate_paths"][a], d["derived"]["route_epochs"][a],
-                             strict=True):
+        for path_, ep in zip(
+            d["derived"]["candidate_paths"][a], d["derived"]["route_epochs"][a], strict=True
+        ):
             assert ep == ref_route(pr, a, tuple(path_))[0]
 
 

@@ -40,10 +40,18 @@ def hand_problem(n_agents: int = 1, moving: bool = False, **kw) -> HorizonProble
     if moving:  # p0 leaves FOV(A) from epoch 1 on (0.93 km from A's centre)
         pos[1:, 0] = (1.6, 0.6)
     args = dict(
-        grid=grid, sensor=SensorModel(0.75, 3.0, P, period=15.0), speed=0.05, horizon=1,
-        objective="reward", graph=tiny_graph(),
+        grid=grid,
+        sensor=SensorModel(0.75, 3.0, P, period=15.0),
+        speed=0.05,
+        horizon=1,
+        objective="reward",
+        graph=tiny_graph(),
         agents=tuple(AgentState((0.5, 0.5), (0,), None) for _ in range(n_agents)),
-        cell_w=cell_w, part_w=np.array([0.25, 0.25]), part_pos=pos, part_track=np.array([0, 1]))
+        cell_w=cell_w,
+        part_w=np.array([0.25, 0.25]),
+        part_pos=pos,
+        part_track=np.array([0, 1]),
+    )
     args.update(kw)
     return HorizonProblem(**args)
 
@@ -119,8 +127,7 @@ def test_sequential_conditioning_eq16():
 
 
 def test_fixed_looks_condition_weights_eq15():
-    pr = hand_problem(fixed_epoch=np.array([0]), fixed_aim=np.array([A]),
-                      fixed_pd=np.array([0.5]))
+    pr = hand_problem(fixed_epoch=np.array([0]), fixed_aim=np.array([A]), fixed_pd=np.array([0.5]))
     w = element_weights(pr)
     assert w[0] == pytest.approx(0.15) and w[9] == pytest.approx(0.125)
     assert w[4] == pytest.approx(0.2) and w[10] == pytest.approx(0.25)
@@ -152,8 +159,9 @@ def test_for_path_reward_eq17():
     lo, hi = int(lt.slot_ptr[s0]), int(lt.slot_ptr[s0 + 1])
     c = lo + int(np.flatnonzero(np.all(np.isclose(lt.cand_aim[lo:hi], A), axis=1))[0])
     lt.apply(u, c)
-    assert for_scores(pr, 1, u) == pytest.approx([P * (0.06 + 0.2 + 0.05),
-                                                  P * (0.06 + 0.2 + 0.05 + 0.25)])
+    assert for_scores(pr, 1, u) == pytest.approx(
+        [P * (0.06 + 0.2 + 0.05), P * (0.06 + 0.2 + 0.05 + 0.25)]
+    )
 
 
 def test_rate_objective_eq18():
@@ -170,9 +178,15 @@ def test_rate_objective_eq18():
 @pytest.mark.parametrize("seed", range(8))
 def test_evaluate_matches_brute_force(seed):
     rng = np.random.default_rng(100 + seed)
-    pr = make_problem(seed, n_agents=int(rng.integers(1, 4)), n_particles=int(rng.integers(0, 8)),
-                      n_fixed=int(rng.integers(0, 4)), falloff=float(rng.choice([0.0, 0.4])),
-                      objective=str(rng.choice(["rate", "reward"])), scale=1.5)
+    pr = make_problem(
+        seed,
+        n_agents=int(rng.integers(1, 4)),
+        n_particles=int(rng.integers(0, 8)),
+        n_fixed=int(rng.integers(0, 4)),
+        falloff=float(rng.choice([0.0, 0.4])),
+        objective=str(rng.choice(["rate", "reward"])),
+        scale=1.5,
+    )
     for _ in range(6):
         plan = random_plan(pr, rng)
         ev = evaluate(pr, plan)
@@ -206,10 +220,10 @@ def test_infeasible_plans_raise():
     good = Plan((one([A, B]),))
     assert check_plan(pr, good) == []
     bad = {
-        "outside the FOR": Plan((one([(3.9, 3.9), None]),)),          # 4.8 km from (0.5, 0.5)
+        "outside the FOR": Plan((one([(3.9, 3.9), None]),)),  # 4.8 km from (0.5, 0.5)
         "outside the region": Plan((one([(-0.4, 0.5), None]),)),
-        "not a candidate": Plan((one([None, None], path=(0, 2)),)),    # 0-2 is not an edge
-        "entries": Plan((one([A]),)),                                   # 1 aim, route has 2
+        "not a candidate": Plan((one([None, None], path=(0, 2)),)),  # 0-2 is not an edge
+        "entries": Plan((one([A]),)),  # 1 aim, route has 2
         "agents": Plan((one([A, B]), one([A, B]))),
     }
     for msg, plan in bad.items():
@@ -226,9 +240,9 @@ def test_slew_limit():
     pr = hand_problem(sensor=SensorModel(0.75, 3.0, P, period=15.0, slew_km=0.5), horizon=1)
     pr = replace(pr, graph=pr.graph)  # route (0, 5): 4 epochs, at most 0.5 km per epoch
     path = (0, 5)
-    ok = [(0.5, 0.5), None, (0.5, 1.5), (0.9, 1.8)]       # 1.0 km over 2 epochs, 0.5 over 1
+    ok = [(0.5, 0.5), None, (0.5, 1.5), (0.9, 1.8)]  # 1.0 km over 2 epochs, 0.5 over 1
     assert check_plan(pr, Plan((one(ok, path),))) == []
-    broken = [(0.5, 0.5), (0.5, 1.2), None, None]         # 0.7 km in one epoch
+    broken = [(0.5, 0.5), (0.5, 1.2), None, None]  # 0.7 km in one epoch
     errs = check_plan(pr, Plan((one(broken, path),)))
     assert any("slew" in e for e in errs)
     with pytest.raises(PlanError, match="slew"):

@@ -29,8 +29,9 @@ def test_same_seed_same_run(small, planner):
     s1, m1 = _run(small, 3, planner)
     s2, m2 = _run(small, 3, planner)
     drop = {"replan_ms_median"}  # wall clock
-    assert {k: v for k, v in m1.items() if k not in drop} == \
-        {k: v for k, v in m2.items() if k not in drop}
+    assert {k: v for k, v in m1.items() if k not in drop} == {
+        k: v for k, v in m2.items() if k not in drop
+    }
     assert s1.cdp == s2.cdp
     assert s1.looks == s2.looks
     np.testing.assert_array_equal(s1.truth, s2.truth)

@@ -22,8 +22,7 @@ from ..result import SolveResult
 Array = np.ndarray
 
 
-def agent_schedules(lt: LookTable, a: int,
-                    cap: int = 10**7) -> list[tuple[int, tuple[int, ...]]]:
+def agent_schedules(lt: LookTable, a: int, cap: int = 10**7) -> list[tuple[int, tuple[int, ...]]]:
     """All (route, candidate-or--1 per route slot) of agent a that keep the slew limit."""
     pr = lt.problem
     slew = pr.sensor.slew_km
@@ -32,8 +31,14 @@ def agent_schedules(lt: LookTable, a: int,
     for r in range(len(pr.routes(a))):
         slots = lt.route_slots(a, r)
 
-        def rec(k: int, last: Array | None, last_e: int, acc: tuple[int, ...],
-                slots: Array = slots, r: int = r) -> None:
+        def rec(
+            k: int,
+            last: Array | None,
+            last_e: int,
+            acc: tuple[int, ...],
+            slots: Array = slots,
+            r: int = r,
+        ) -> None:
             if k == len(slots):
                 out.append((r, acc))
                 if len(out) > cap:
@@ -44,8 +49,11 @@ def agent_schedules(lt: LookTable, a: int,
             rec(k + 1, last, last_e, (*acc, -1))
             for c in range(int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])):
                 q = lt.cand_aim[c]
-                if (slew is not None and last is not None
-                        and float(np.hypot(*(q - last))) > slew * (e - last_e) + TOL):
+                if (
+                    slew is not None
+                    and last is not None
+                    and float(np.hypot(*(q - last))) > slew * (e - last_e) + TOL
+                ):
                     continue
                 rec(k + 1, q, e, (*acc, c))
 
@@ -101,11 +109,26 @@ def solve(problem: HorizonProblem, budget: object = None, limit: int = 2_000_000
     agents = []
     for a, i in enumerate(best_idx):
         r, ch = scheds[a][i]
-        agents.append(AgentPlan(pr.routes(a)[r].path, tuple(
-            None if c < 0 else (float(lt.cand_aim[c][0]), float(lt.cand_aim[c][1])) for c in ch)))
+        agents.append(
+            AgentPlan(
+                pr.routes(a)[r].path,
+                tuple(
+                    None if c < 0 else (float(lt.cand_aim[c][0]), float(lt.cand_aim[c][1]))
+                    for c in ch
+                ),
+            )
+        )
     plan = Plan(tuple(agents))
     obj = evaluate(pr, plan).objective
     if abs(obj - best_v) > 1e-9 * max(1.0, abs(obj)):
         raise AssertionError(f"fast score {best_v} != evaluate {obj}")
-    return SolveResult("bruteforce", "optimal", plan, obj, obj, 0.0, time.perf_counter() - t0,
-                       {"plans": int(np.prod([len(s) for s in scheds]))})
+    return SolveResult(
+        "bruteforce",
+        "optimal",
+        plan,
+        obj,
+        obj,
+        0.0,
+        time.perf_counter() - t0,
+        {"plans": int(np.prod([len(s) for s in scheds]))},
+    )

@@ -91,8 +91,11 @@ class ModelData:
             for s in lt.route_slots(a, r):
                 lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
                 j = lo + int(np.argmax(v[lo:hi])) if hi > lo else -1
-                aims.append(None if j < 0 or v[j] < 0.5
-                            else (float(lt.cand_aim[j, 0]), float(lt.cand_aim[j, 1])))
+                aims.append(
+                    None
+                    if j < 0 or v[j] < 0.5
+                    else (float(lt.cand_aim[j, 0]), float(lt.cand_aim[j, 1]))
+                )
             agents.append(AgentPlan(pr.routes(a)[r].path, tuple(aims)))
         return Plan(tuple(agents))
 
@@ -144,8 +147,14 @@ class ModelData:
             if v[j] > f + 1e-3 * rel_gap * max(w, 1e-12):
                 slope = w * math.exp(-z)
                 idx = np.concatenate([[j], cands])
-                out.append((idx, np.concatenate([[1.0], -slope * lg]), -math.inf,
-                            w * (1.0 - math.exp(-z) * (1.0 + z))))
+                out.append(
+                    (
+                        idx,
+                        np.concatenate([[1.0], -slope * lg]),
+                        -math.inf,
+                        w * (1.0 - math.exp(-z) * (1.0 + z)),
+                    )
+                )
         self.cuts += len(out)
         return out
 
@@ -182,20 +191,34 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
         leaves = z0 + np.flatnonzero(leaf_agent == a)
         rows.append((leaves, np.ones(len(leaves)), 1.0, 1.0))
     # J2: y_s = sum_c x_c ;  J3: y_s <= z_node(s) = sum of the leaves below the node
-    below = [[np.flatnonzero([n in rt.nodes for rt in pr.routes(a)]) for n in range(len(nd))]
-             for a, nd in enumerate(pr.nodes(a) for a in range(pr.n_agents))]
+    below = [
+        [np.flatnonzero([n in rt.nodes for rt in pr.routes(a)]) for n in range(len(nd))]
+        for a, nd in enumerate(pr.nodes(a) for a in range(pr.n_agents))
+    ]
     base = np.concatenate([[0], np.cumsum([len(pr.routes(a)) for a in range(pr.n_agents)])])
     for s in range(ns):
         lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
         if hi == lo:
             continue
-        rows.append((np.concatenate([[y0 + s], np.arange(lo, hi)]),
-                     np.concatenate([one, -np.ones(hi - lo)]), 0.0, 0.0))
+        rows.append(
+            (
+                np.concatenate([[y0 + s], np.arange(lo, hi)]),
+                np.concatenate([one, -np.ones(hi - lo)]),
+                0.0,
+                0.0,
+            )
+        )
         a, n = int(lt.slot_agent[s]), int(lt.slot_node[s])
         if n != 0:
             lv = z0 + base[a] + below[a][n]
-            rows.append((np.concatenate([[y0 + s], lv]),
-                         np.concatenate([one, -np.ones(len(lv))]), -math.inf, 0.0))
+            rows.append(
+                (
+                    np.concatenate([[y0 + s], lv]),
+                    np.concatenate([one, -np.ones(len(lv))]),
+                    -math.inf,
+                    0.0,
+                )
+            )
     # element groups: identical covering sets merged, k = max looks in any plan
     groups, nxt = [], y0 + ns
     ev_kind, ev_ub, ev_c = [], [], []
@@ -225,15 +248,27 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
             ev_kind.append(np.full(k, U))
             ev_ub.append(np.ones(k))
             ev_c.append(w * p * (1.0 - p) ** np.arange(k))
-            rows.append((np.concatenate([np.arange(nxt, nxt + k), cands]),
-                         np.concatenate([np.ones(k), -np.ones(len(cands))]), -math.inf, 0.0))
+            rows.append(
+                (
+                    np.concatenate([np.arange(nxt, nxt + k), cands]),
+                    np.concatenate([np.ones(k), -np.ones(len(cands))]),
+                    -math.inf,
+                    0.0,
+                )
+            )
             nxt += k
         else:
             ev_kind.append(np.full(1, T))
             ev_ub.append(np.full(1, w))
             ev_c.append(np.ones(1))
-            rows.append((np.concatenate([[nxt], cands]),
-                         np.concatenate([one, -w * lt.cand_pd[cands]]), -math.inf, 0.0))
+            rows.append(
+                (
+                    np.concatenate([[nxt], cands]),
+                    np.concatenate([one, -w * lt.cand_pd[cands]]),
+                    -math.inf,
+                    0.0,
+                )
+            )
             nxt += 1
     kind = np.concatenate(kinds + ev_kind)
     ub = np.concatenate(ubs + ev_ub)
@@ -244,16 +279,32 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
     for a in range(1, pr.n_agents):
         if pr.agents[a] == pr.agents[a - 1]:
             la_, lb_ = np.flatnonzero(leaf_agent == a - 1), np.flatnonzero(leaf_agent == a)
-            rows.append((z0 + np.concatenate([la_, lb_]),
-                         np.concatenate([leaf_route[la_], -leaf_route[lb_]]).astype(float),
-                         -math.inf, 0.0))
+            rows.append(
+                (
+                    z0 + np.concatenate([la_, lb_]),
+                    np.concatenate([leaf_route[la_], -leaf_route[lb_]]).astype(float),
+                    -math.inf,
+                    0.0,
+                )
+            )
     n_before = len(rows)
     rows.extend(_slew_rows(lt, y0, ub))
     t_ag = [[t for t, a2 in zip(lt_time, la, strict=True) if a2 == a] for a in range(pr.n_agents)]
-    return ModelData(lt, kind, ub, c_reward, c_time, rows, leaf_agent, leaf_route, groups,
-                     t_min=max(sum(min(t) for t in t_ag), 1e-9),
-                     t_max=max(sum(max(t) for t in t_ag), 1e-9),
-                     total_w=float(sum(g[1] for g in groups)), n_slew_rows=len(rows) - n_before)
+    return ModelData(
+        lt,
+        kind,
+        ub,
+        c_reward,
+        c_time,
+        rows,
+        leaf_agent,
+        leaf_route,
+        groups,
+        t_min=max(sum(min(t) for t in t_ag), 1e-9),
+        t_max=max(sum(max(t) for t in t_ag), 1e-9),
+        total_w=float(sum(g[1] for g in groups)),
+        n_slew_rows=len(rows) - n_before,
+    )
 
 
 def _max_looks(lt: LookTable, cand_sets: list[Array]) -> list[int]:
@@ -309,9 +360,14 @@ def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
                         if len(before) == 0:
                             ub[lo + j] = 0.0
                         else:
-                            rows.append((np.concatenate([[lo + j], before]),
-                                         np.concatenate([[1.0], -np.ones(len(before))]),
-                                         -math.inf, 0.0))
+                            rows.append(
+                                (
+                                    np.concatenate([[lo + j], before]),
+                                    np.concatenate([[1.0], -np.ones(len(before))]),
+                                    -math.inf,
+                                    0.0,
+                                )
+                            )
                 for g in range(1, e + 1):
                     sp = cm.get(e - g)
                     if sp is None:
@@ -319,17 +375,23 @@ def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
                     lo2, hi2 = int(lt.slot_ptr[sp]), int(lt.slot_ptr[sp + 1])
                     if hi2 == lo2:
                         continue
-                    d2 = np.linalg.norm(lt.cand_aim[lo:hi, None] - lt.cand_aim[None, lo2:hi2],
-                                        axis=2)
+                    d2 = np.linalg.norm(
+                        lt.cand_aim[lo:hi, None] - lt.cand_aim[None, lo2:hi2], axis=2
+                    )
                     far = d2 > slew * g + TOL
                     if not far.any():
                         continue
                     mid = y0 + np.array([cm[k] for k in range(e - g + 1, e) if k in cm], int)
                     for j in np.flatnonzero(far.any(axis=1)):
                         fj = lo2 + np.flatnonzero(far[j])
-                        rows.append((np.concatenate([[lo + j], fj, mid]),
-                                     np.concatenate([np.ones(1 + len(fj)), -np.ones(len(mid))]),
-                                     -math.inf, 1.0))
+                        rows.append(
+                            (
+                                np.concatenate([[lo + j], fj, mid]),
+                                np.concatenate([np.ones(1 + len(fj)), -np.ones(len(mid))]),
+                                -math.inf,
+                                1.0,
+                            )
+                        )
     return rows
 
 
@@ -347,8 +409,9 @@ class Backend(Protocol):
 
     def add_rows(self, rows: list[Row]) -> None: ...
 
-    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
-              abs_gap: float) -> Master: ...
+    def solve(
+        self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
+    ) -> Master: ...
 
 
 def warm_start(problem: HorizonProblem, lt: LookTable) -> Plan:
@@ -368,8 +431,14 @@ def master_gaps(md: ModelData, budget: Budget, lam: float) -> tuple[float, float
     return budget.rel_gap, 0.5 * budget.tolerance(lam) * md.t_min
 
 
-def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s: float,
-             start: Plan | None = None) -> SolveResult:
+def optimise(
+    md: ModelData,
+    backend: Backend,
+    budget: Budget,
+    name: str,
+    build_s: float,
+    start: Plan | None = None,
+) -> SolveResult:
     """Dinkelbach (rate) and outer-approximation (varying P_D) loop; README "Solve loop".
 
     Ends "optimal" only when the gap test of :mod:`searchopt.budget` holds; at the time limit
@@ -394,9 +463,16 @@ def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s
         backend.set_objective(md.c_reward - lam * md.c_time)
         res = backend.solve(left, md.encode(best), *master_gaps(md, budget, lam))
         if res.status in ("error", "infeasible"):
-            return SolveResult(name, "error" if res.status == "error" else "infeasible", best,
-                               best_ev.objective, None, build_s, time.perf_counter() - t0,
-                               {"reason": res.reason or res.status})
+            return SolveResult(
+                name,
+                "error" if res.status == "error" else "infeasible",
+                best,
+                best_ev.objective,
+                None,
+                build_s,
+                time.perf_counter() - t0,
+                {"reason": res.reason or res.status},
+            )
         before = (bound, best_ev.objective)
         if res.bound is not None and math.isfinite(res.bound):
             bound = min(bound, md.rate_bound(lam, res.bound) if md.rate else res.bound)
@@ -428,13 +504,20 @@ def optimise(md: ModelData, backend: Backend, budget: Budget, name: str, build_s
             continue
         reason = "no progress (numerical tolerance)"
         break
-    info: dict[str, object] = {"iterations": it, "cuts": md.cuts, "n_vars": md.n,
-                               "n_rows": len(md.rows), "slew_rows": md.n_slew_rows,
-                               "rel_gap_tol": budget.rel_gap, "abs_gap_tol": budget.abs_gap,
-                               "time_limit_s": budget.time_limit}
+    info: dict[str, object] = {
+        "iterations": it,
+        "cuts": md.cuts,
+        "n_vars": md.n,
+        "n_rows": len(md.rows),
+        "slew_rows": md.n_slew_rows,
+        "rel_gap_tol": budget.rel_gap,
+        "abs_gap_tol": budget.abs_gap,
+        "time_limit_s": budget.time_limit,
+    }
     if md.rate:
         info["lambda"] = lam
     if reason:
         info["reason"] = reason
-    return SolveResult(name, status, best, best_ev.objective, bound, build_s,
-                       time.perf_counter() - t0, info)
+    return SolveResult(
+        name, status, best, best_ev.objective, bound, build_s, time.perf_counter() - t0, info
+    )

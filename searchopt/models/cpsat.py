@@ -74,16 +74,21 @@ class CpsatBackend:
         ic = np.rint(sc)
         self.err = float(np.maximum(sc - ic, 0.0)[~is_t].sum())
         nz = np.flatnonzero(ic)
-        self.m.maximize(cp_model.LinearExpr.weighted_sum([self.vs[j] for j in nz],
-                                                        ic[nz].astype(np.int64).tolist()))
+        self.m.maximize(
+            cp_model.LinearExpr.weighted_sum(
+                [self.vs[j] for j in nz], ic[nz].astype(np.int64).tolist()
+            )
+        )
 
-    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
-              abs_gap: float) -> Master:
+    def solve(
+        self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
+    ) -> Master:
         self.m.clear_hints()
         if start is not None:
             for j, (v, val) in enumerate(zip(self.vs, start, strict=True)):
-                self.m.add_hint(v, int(round(val * self.S)) if self.md.kind[j] == T
-                               else int(round(val)))
+                self.m.add_hint(
+                    v, int(round(val * self.S)) if self.md.kind[j] == T else int(round(val))
+                )
         sol = cp_model.CpSolver()
         p = sol.parameters
         p.num_workers = 8 if self.budget.threads is None else max(1, self.budget.threads)

@@ -26,9 +26,15 @@ from ..simulation import Simulator
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def tiny_problem(seed: int, agents: int = 1, horizon: int = 1, slew: float | None = None,
-                 objective: str = "reward", moving: bool = False,
-                 falloff: float = 0.0) -> HorizonProblem:
+def tiny_problem(
+    seed: int,
+    agents: int = 1,
+    horizon: int = 1,
+    slew: float | None = None,
+    objective: str = "reward",
+    moving: bool = False,
+    falloff: float = 0.0,
+) -> HorizonProblem:
     """A seeded random problem small enough for brute force (4 x 4 km, 16 cells)."""
     rng = np.random.default_rng(seed)
     grid = GridSpec(4.0, 4.0, 1.06)
@@ -58,8 +64,23 @@ def tiny_problem(seed: int, agents: int = 1, horizon: int = 1, slew: float | Non
     fe, fa, fp = np.zeros(0, int), np.zeros((0, 2)), np.zeros(0)
     if rng.random() < 0.3:
         fe, fa, fp = np.array([0]), p0[:1].copy(), np.array([0.5])
-    pr = HorizonProblem(grid, sensor, 0.05, horizon, objective, graph, tuple(states), cell_w,
-                        part_w, p0[None], track, fe, fa, fp, meta={"seed": seed, "kind": "tiny"})
+    pr = HorizonProblem(
+        grid,
+        sensor,
+        0.05,
+        horizon,
+        objective,
+        graph,
+        tuple(states),
+        cell_w,
+        part_w,
+        p0[None],
+        track,
+        fe,
+        fa,
+        fp,
+        meta={"seed": seed, "kind": "tiny"},
+    )
     n_ep = max(pr.required_epochs, 1)
     steps = rng.normal(0, 0.15 if moving else 0.0, (n_ep, npart, 2))
     steps[0] = 0
@@ -67,8 +88,9 @@ def tiny_problem(seed: int, agents: int = 1, horizon: int = 1, slew: float | Non
     return replace(pr, part_pos=pp)
 
 
-def scenario_problem(name: str, agents: int, steps: int = 0, seed: int = 0,
-                     **overrides: dict[str, object]) -> HorizonProblem:
+def scenario_problem(
+    name: str, agents: int, steps: int = 0, seed: int = 0, **overrides: dict[str, object]
+) -> HorizonProblem:
     """The HorizonProblem of a shipped scenario after ``steps`` simulator steps (coupled)."""
     sc = load_scenario(ROOT / "experiments" / "scenarios" / f"{name}.toml")
     if overrides:
@@ -81,12 +103,12 @@ def scenario_problem(name: str, agents: int, steps: int = 0, seed: int = 0,
     return replace(pr, meta={**pr.meta, "steps": steps})
 
 
-def paper_problem(slew: float | None = None, agents: int = 4, steps: int = 40,
-                  objective: str = "rate") -> HorizonProblem:
+def paper_problem(
+    slew: float | None = None, agents: int = 4, steps: int = 40, objective: str = "rate"
+) -> HorizonProblem:
     """Paper scale: 75 km, 70 x 70 grid, horizon 3 (experiments/scenarios/paper.toml)."""
     sensor: dict[str, object] = {} if slew is None else {"slew_km": slew}
-    return scenario_problem("paper", agents, steps, sensor=sensor,
-                            planner={"objective": objective})
+    return scenario_problem("paper", agents, steps, sensor=sensor, planner={"objective": objective})
 
 
 def instances() -> dict[str, Callable[[], HorizonProblem]]:
@@ -99,13 +121,13 @@ def instances() -> dict[str, Callable[[], HorizonProblem]]:
         "tiny-1a-h3-falloff-reward": lambda: tiny_problem(5, 1, 3, falloff=0.5),
         "small-1a-h2-rate": lambda: scenario_problem("small", 1, 8),
         "small-2a-h2-rate": lambda: scenario_problem("small", 2, 8),
-        "small-2a-h1-reward": lambda: scenario_problem("small", 2, 16,
-                                                       planner={"horizon": 1,
-                                                                "objective": "reward"}),
-        "small-2a-h2-slew-rate": lambda: scenario_problem("small", 2, 8,
-                                                          sensor={"slew_km": 3.0}),
-        "small-1a-h4-reward": lambda: scenario_problem("small", 1, 8, planner={
-            "horizon": 4, "objective": "reward"}),
+        "small-2a-h1-reward": lambda: scenario_problem(
+            "small", 2, 16, planner={"horizon": 1, "objective": "reward"}
+        ),
+        "small-2a-h2-slew-rate": lambda: scenario_problem("small", 2, 8, sensor={"slew_km": 3.0}),
+        "small-1a-h4-reward": lambda: scenario_problem(
+            "small", 1, 8, planner={"horizon": 4, "objective": "reward"}
+        ),
         "paper-1a-h3-rate": lambda: paper_problem(agents=1),
         "paper-2a-h3-rate": lambda: paper_problem(agents=2),
         "paper-4a-h3-rate": lambda: paper_problem(agents=4),
@@ -114,21 +136,47 @@ def instances() -> dict[str, Callable[[], HorizonProblem]]:
     return out
 
 
-FIELDS = ["instance", "agents", "horizon", "slew", "objective", "optimal", "milp_status",
-          "milp_bound", "cpsat", "cpsat_status", "decoupled", "coupled", "sequential_exact",
-          "milp_s", "cpsat_s"]
+FIELDS = [
+    "instance",
+    "agents",
+    "horizon",
+    "slew",
+    "objective",
+    "optimal",
+    "milp_status",
+    "milp_bound",
+    "cpsat",
+    "cpsat_status",
+    "decoupled",
+    "coupled",
+    "sequential_exact",
+    "milp_s",
+    "cpsat_s",
+]
 
 
 def solve_all(pr: HorizonProblem, budget: Budget) -> dict[str, object]:
-    res = {n: get(n).solve(pr, budget) for n in ("milp", "cpsat", "decoupled", "coupled",
-                                                  "sequential-exact")}
+    res = {
+        n: get(n).solve(pr, budget)
+        for n in ("milp", "cpsat", "decoupled", "coupled", "sequential-exact")
+    }
     m, c = res["milp"], res["cpsat"]
-    return {"agents": pr.n_agents, "horizon": pr.horizon, "slew": pr.sensor.slew_km or "",
-            "objective": pr.objective, "optimal": m.objective, "milp_status": m.status,
-            "milp_bound": m.bound, "cpsat": c.objective, "cpsat_status": c.status,
-            "decoupled": res["decoupled"].objective, "coupled": res["coupled"].objective,
-            "sequential_exact": res["sequential-exact"].objective,
-            "milp_s": round(m.wall_s, 3), "cpsat_s": round(c.wall_s, 3)}
+    return {
+        "agents": pr.n_agents,
+        "horizon": pr.horizon,
+        "slew": pr.sensor.slew_km or "",
+        "objective": pr.objective,
+        "optimal": m.objective,
+        "milp_status": m.status,
+        "milp_bound": m.bound,
+        "cpsat": c.objective,
+        "cpsat_status": c.status,
+        "decoupled": res["decoupled"].objective,
+        "coupled": res["coupled"].objective,
+        "sequential_exact": res["sequential-exact"].objective,
+        "milp_s": round(m.wall_s, 3),
+        "cpsat_s": round(c.wall_s, 3),
+    }
 
 
 def main(argv: list[str] | None = None) -> None:

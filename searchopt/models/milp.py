@@ -30,8 +30,15 @@ from .common import Backend, Master, ModelData, Row, X, Z, build_model, optimise
 Array = np.ndarray
 DEFAULT = "appsi_highs"
 FEAS_TOL = 1e-9
-_TIME_OPTION = {"cbc": "seconds", "glpk": "tmlim", "gurobi": "TimeLimit", "cplex": "timelimit",
-                "scip": "limits/time", "highs": "time_limit", "gurobi_direct": "TimeLimit"}
+_TIME_OPTION = {
+    "cbc": "seconds",
+    "glpk": "tmlim",
+    "gurobi": "TimeLimit",
+    "cplex": "timelimit",
+    "scip": "limits/time",
+    "highs": "time_limit",
+    "gurobi_direct": "TimeLimit",
+}
 logging.getLogger("pyomo.contrib.appsi").setLevel(logging.ERROR)
 
 
@@ -58,8 +65,9 @@ def to_pyomo(md: ModelData, c: Array | None = None) -> tuple[pyo.ConcreteModel, 
 
 def add_rows(m: pyo.ConcreteModel, vs: list[Any], rows: list[Row]) -> None:
     for idx, coef, lo, hi in rows:
-        e = LinearExpression(constant=0.0, linear_coefs=coef.tolist(),
-                             linear_vars=[vs[j] for j in idx])
+        e = LinearExpression(
+            constant=0.0, linear_coefs=coef.tolist(), linear_vars=[vs[j] for j in idx]
+        )
         m.cons.add((None if math.isinf(lo) else lo, e, None if math.isinf(hi) else hi))
 
 
@@ -67,9 +75,12 @@ def set_objective(m: pyo.ConcreteModel, vs: list[Any], c: Array) -> None:
     if hasattr(m, "obj"):
         m.del_component(m.obj)
     nz = np.flatnonzero(c)
-    m.obj = pyo.Objective(expr=LinearExpression(constant=0.0, linear_coefs=c[nz].tolist(),
-                                                linear_vars=[vs[j] for j in nz]),
-                          sense=pyo.maximize)
+    m.obj = pyo.Objective(
+        expr=LinearExpression(
+            constant=0.0, linear_coefs=c[nz].tolist(), linear_vars=[vs[j] for j in nz]
+        ),
+        sense=pyo.maximize,
+    )
 
 
 class PyomoBackend:
@@ -88,9 +99,13 @@ class PyomoBackend:
             # HiGHS's default MIP feasibility tolerance (1e-6) lets an OA row t_g <= cut be
             # violated by 1e-6 of detected mass, 7x the relative gap at a reward of 0.135: the
             # loop then stalls with the bound 1e-6 above the objective (issue 9)
-            self.opt.highs_options = {"threads": budget.threads or 1, "random_seed": budget.seed,
-                                      "output_flag": budget.log,
-                                      "mip_feasibility_tolerance": FEAS_TOL, **budget.options}
+            self.opt.highs_options = {
+                "threads": budget.threads or 1,
+                "random_seed": budget.seed,
+                "output_flag": budget.log,
+                "mip_feasibility_tolerance": FEAS_TOL,
+                **budget.options,
+            }
         else:
             self.opt = pyo.SolverFactory(solver)
 
@@ -103,8 +118,9 @@ class PyomoBackend:
     def _values(self) -> Array:
         return np.array([v.value if v.value is not None else 0.0 for v in self.vs], float)
 
-    def solve(self, time_limit: float, start: Array | None, rel_gap: float,
-              abs_gap: float) -> Master:
+    def solve(
+        self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
+    ) -> Master:
         if start is not None:
             for v, val in zip(self.vs, start, strict=True):
                 if not v.fixed:
@@ -145,8 +161,11 @@ class PyomoBackend:
             self.opt.load_vars()
             vals = self._values()
         bound = res.best_objective_bound
-        return Master("optimal" if tc == TC.optimal else "time_limit", vals,
-                      None if bound is None else float(bound))
+        return Master(
+            "optimal" if tc == TC.optimal else "time_limit",
+            vals,
+            None if bound is None else float(bound),
+        )
 
     def _solve_generic(self, time_limit: float, warm: bool) -> Master:
         from pyomo.opt import TerminationCondition as TC
@@ -185,12 +204,21 @@ def _available(solver: str) -> bool:
         return False
 
 
-def solve_with(problem: HorizonProblem, budget: Budget, solver_name: str = DEFAULT,
-               name: str = "milp") -> SolveResult:
+def solve_with(
+    problem: HorizonProblem, budget: Budget, solver_name: str = DEFAULT, name: str = "milp"
+) -> SolveResult:
     """Solve the joint MILP with a named Pyomo solver (status "error" if it is unavailable)."""
     if not _available(solver_name):
-        return SolveResult(name, "error", None, None, None, 0.0, 0.0,
-                           {"reason": f"solver {solver_name} is not available"})
+        return SolveResult(
+            name,
+            "error",
+            None,
+            None,
+            None,
+            0.0,
+            0.0,
+            {"reason": f"solver {solver_name} is not available"},
+        )
     t0 = time.perf_counter()
     lt = build_looks(problem)
     start = warm_start(problem, lt)

@@ -29,14 +29,24 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     statuses: list[str] = []
     for a in range(problem.n_agents):
         left = max(budget.time_limit - (time.perf_counter() - t0), 1e-3)
-        sub = replace(problem, agents=(problem.agents[a],), fixed_epoch=fe, fixed_aim=fa,
-                      fixed_pd=fp)
+        sub = replace(
+            problem, agents=(problem.agents[a],), fixed_epoch=fe, fixed_aim=fa, fixed_pd=fp
+        )
         res = solve_with(sub, replace(budget, time_limit=left), name="sequential-exact")
         if res.plan is None:
-            return SolveResult("sequential-exact", "error", None, None, None, build,
-                               time.perf_counter() - t0 - build,
-                               {"reason": f"agent {a}: {res.info.get('reason', res.status)}",
-                                "agent_status": statuses + [res.status]})
+            return SolveResult(
+                "sequential-exact",
+                "error",
+                None,
+                None,
+                None,
+                build,
+                time.perf_counter() - t0 - build,
+                {
+                    "reason": f"agent {a}: {res.info.get('reason', res.status)}",
+                    "agent_status": statuses + [res.status],
+                },
+            )
         build += res.build_s
         statuses.append(res.status)
         ap = res.plan.agents[0]
@@ -48,5 +58,13 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     plan = Plan(tuple(plans))
     ok = all(s == "optimal" for s in statuses)
     status = "optimal" if ok else ("time_limit" if "time_limit" in statuses else "feasible")
-    return SolveResult("sequential-exact", status, plan, evaluate(problem, plan).objective, None,
-                       build, time.perf_counter() - t0 - build, {"agent_status": statuses})
+    return SolveResult(
+        "sequential-exact",
+        status,
+        plan,
+        evaluate(problem, plan).objective,
+        None,
+        build,
+        time.perf_counter() - t0 - build,
+        {"agent_status": statuses},
+    )
