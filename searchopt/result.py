@@ -8,7 +8,7 @@ from typing import Any
 
 from .plan import Plan
 
-STATUSES = ("optimal", "feasible", "time_limit", "infeasible", "error")
+STATUSES = ("optimal", "feasible", "time_limit", "interrupted", "infeasible", "error")
 
 
 def rel_gap(objective: float | None, bound: float | None) -> float | None:
