@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .config import Scenario
+from .sensor import TOL, covers, within
 
 Array = np.ndarray
 
@@ -63,16 +64,16 @@ class GridSpec:
         floor(2 r / d) + 1 per axis, so the work is O(points * (2r/d)^2) and fully vectorised.
         """
         pts = np.asarray(points, float).reshape(-1, 2)
-        r2 = radius * radius + 1e-12
-        kx, ky = int(2 * radius / self.dx) + 2, int(2 * radius / self.dy) + 2
-        ix = np.ceil((pts[:, 0] - radius) / self.dx - 0.5).astype(int)[:, None, None]
-        iy = np.ceil((pts[:, 1] - radius) / self.dy - 0.5).astype(int)[:, None, None]
+        reach = radius + TOL  # the window holds every centre the tolerant test accepts
+        kx, ky = int(2 * reach / self.dx) + 2, int(2 * reach / self.dy) + 2
+        ix = np.ceil((pts[:, 0] - reach) / self.dx - 0.5).astype(int)[:, None, None]
+        iy = np.ceil((pts[:, 1] - reach) / self.dy - 0.5).astype(int)[:, None, None]
         ix = ix + np.arange(kx)[None, None, :]
         iy = iy + np.arange(ky)[None, :, None]
         ix, iy = np.broadcast_arrays(ix, iy)
         d2 = ((ix + 0.5) * self.dx - pts[:, 0, None, None]) ** 2
         d2 = d2 + ((iy + 0.5) * self.dy - pts[:, 1, None, None]) ** 2
-        ok = (d2 <= r2) & (ix >= 0) & (ix < self.nx) & (iy >= 0) & (iy < self.ny)
+        ok = within(d2, radius) & (ix >= 0) & (ix < self.nx) & (iy >= 0) & (iy < self.ny)
         pi = np.broadcast_to(np.arange(len(pts))[:, None, None], ok.shape)[ok]
         return pi, (iy * self.nx + ix)[ok]
 
@@ -210,8 +211,7 @@ class Belief:
         np.multiply.at(fg, ci, 1.0 - p_d[li])
         fp = np.ones(len(self.pos))
         if len(self.pos) and len(aims):
-            d2 = ((self.pos[None, :, :] - aims[:, None, :]) ** 2).sum(-1)
-            inside = d2 <= r_fov * r_fov
+            inside = covers(aims, self.pos, r_fov)
             fp = np.prod(np.where(inside, 1.0 - p_d[:, None], 1.0), axis=0)
         return fg, fp
 
@@ -237,7 +237,7 @@ class Belief:
         aim = np.asarray(aim, float)
         _, ci = self.grid.cells_within(aim[None], r_fov)
         grid_in = float(self.w_grid[ci].sum())
-        inside_p = ((self.pos - aim) ** 2).sum(1) <= r_fov * r_fov
+        inside_p = covers(aim, self.pos, r_fov)[0]
         self.w_part = np.where(inside_p, self.w_part, 0.0)
         self.w_grid = np.zeros_like(self.w_grid)
         if grid_in > 0:

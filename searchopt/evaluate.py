@@ -19,9 +19,9 @@ import numpy as np
 
 from .plan import Plan
 from .problem import HorizonProblem
+from .sensor import TOL, Looks
 
 Array = np.ndarray
-TOL = 1e-6
 
 
 class PlanError(ValueError):
@@ -42,6 +42,7 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
     if len(plan.agents) != problem.n_agents:
         return [f"plan has {len(plan.agents)} agents, problem has {problem.n_agents}"]
     s = problem.sensor
+    width, height = problem.grid.width, problem.grid.height
     for a, ap in enumerate(plan.agents):
         try:
             route = problem.route_for(a, ap.path)
@@ -59,58 +60,38 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
             if q is None:
                 continue
             e = int(route.epochs[k])
-            if np.hypot(*(np.subtract(q, route.uav[k]))) > s.r_for + TOL:
+            if not s.in_for(route.uav[k], q):
                 errs.append(f"agents[{a}].aims[{k}] lies outside the FOR at epoch {e}")
-            if not (
-                -TOL <= q[0] <= problem.grid.width + TOL
-                and -TOL <= q[1] <= problem.grid.height + TOL
-            ):
+            if not (-TOL <= q[0] <= width + TOL and -TOL <= q[1] <= height + TOL):
                 errs.append(f"agents[{a}].aims[{k}] lies outside the region")
-            if s.slew_km is not None and last is not None:
-                if np.hypot(*(np.subtract(q, last))) > s.slew_km * (e - last_e) + TOL:
-                    errs.append(f"agents[{a}].aims[{k}] breaks the slew limit")
+            if not s.slew_ok(q, last, e - last_e):
+                errs.append(f"agents[{a}].aims[{k}] breaks the slew limit")
             last, last_e = q, e
     return errs
 
 
-def plan_looks(problem: HorizonProblem, plan: Plan) -> list[tuple[Array, Array, Array]]:
-    """Per agent the looks of its schedule: (epochs (L,), aims (L, 2), P_D (L,))."""
+def plan_looks(problem: HorizonProblem, plan: Plan) -> list[Looks]:
+    """Per agent the looks of its schedule (epochs, aims, P_D), idle epochs left out."""
     out = []
     for a, ap in enumerate(plan.agents):
         route = problem.route_for(a, ap.path)
         k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
         aims = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
         pd = problem.sensor.p_d(route.uav[k], aims) if len(k) else np.zeros(0)
-        out.append((route.epochs[k], aims, np.asarray(pd, float)))
+        out.append(Looks(route.epochs[k], aims, pd))
     return out
 
 
-def log_nondetect(problem: HorizonProblem, epochs: Array, aims: Array, pd: Array) -> Array:
+def log_nondetect(problem: HorizonProblem, looks: Looks) -> Array:
     """sum over looks covering element i of log(1 - P_D): cells first, then particles (eq 12)."""
-    nc = problem.n_cells
-    out = np.zeros(nc + len(problem.part_w))
-    if len(epochs) == 0:
-        return out
-    lg = np.log1p(-np.minimum(pd, 1.0 - 1e-15))
-    li, ci = problem.grid.cells_within(aims, problem.sensor.r_fov)
-    np.add.at(out, ci, lg[li])
-    if len(problem.part_w):
-        if int(epochs.max()) >= problem.n_epochs:
-            raise PlanError(f"epoch {int(epochs.max())} has no predicted particle positions")
-        d2 = ((problem.part_pos[epochs] - aims[:, None, :]) ** 2).sum(-1)
-        r2 = problem.sensor.r_fov**2
-        out[nc:] = np.where(d2 <= r2 + 1e-12, lg[:, None], 0.0).sum(0)
-    return out
-
-
-def fixed_log_nondetect(problem: HorizonProblem) -> Array:
-    return log_nondetect(problem, problem.fixed_epoch, problem.fixed_aim, problem.fixed_pd)
+    if len(looks) and len(problem.part_w) and int(looks.epochs.max()) >= problem.n_epochs:
+        raise PlanError(f"epoch {int(looks.epochs.max())} has no predicted particle positions")
+    return problem.log_nondetect(looks)
 
 
 def element_weights(problem: HorizonProblem) -> Array:
     """w_i conditioned on the fixed looks S_0 (eq 15): the weights every planner sees."""
-    w = np.concatenate([problem.cell_w, problem.part_w])
-    return w * np.exp(fixed_log_nondetect(problem))
+    return problem.weights
 
 
 def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
@@ -125,7 +106,7 @@ def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
     rewards = []
     before = 0.0
     for looks in plan_looks(problem, plan):
-        acc += log_nondetect(problem, *looks)
+        acc += log_nondetect(problem, looks)
         total = float(np.dot(w, -np.expm1(acc)))
         rewards.append(total - before)
         before = total

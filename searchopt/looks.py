@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from .problem import HorizonProblem
+from .sensor import TOL, within
 
 Array = np.ndarray
 
@@ -108,7 +109,7 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
     qi, pj = idx.query((sa + sb) / 2, np.zeros(len(sa), int))
     d = sb[qi] - sa[qi]
     t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
-    near = ((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1) <= r * r + 1e-12
+    near = within(((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1), r)
     n_el = pr.n_cells + len(pr.part_w)
     pair = np.unique(sn[qi[near]] * n_el + elem[pj[near]])  # sorted by node, then element
     bounds = np.searchsorted(pair, np.arange(len(pr.nodes(a)) + 1) * n_el)
@@ -118,17 +119,19 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
 class BinIndex:
     """Points p (with small non-negative int groups pg) binned into squares of side ``radius``.
 
-    ``query`` returns all pairs (i, j) with |q_i - p_j| <= radius and qg_i == pg_j: a disc
-    reaches at most 3 x 3 bins, found by ``searchsorted`` on the sorted bin keys, and only
+    ``query`` returns all pairs (i, j) with |q_i - p_j| <= radius (+ the kernel's tolerance)
+    and qg_i == pg_j: bins are a little wider than the tolerant radius, so a disc reaches at most
+    3 x 3 bins, found by ``searchsorted`` on the sorted bin keys, and only
     those pairs are compared exactly. Build once, query many times (vectorised, no loops over
     points).
     """
 
     def __init__(self, p: Array, pg: Array, radius: float, lo: Array, hi: Array) -> None:
-        self.p, self.r = p, max(radius, 1e-9)
-        self.origin = lo - 2 * self.r
-        self.nb = (np.ceil((hi - self.origin) / self.r) + 3).astype(np.int64)
-        pb = np.clip(((p - self.origin) / self.r).astype(np.int64), 0, self.nb - 1)
+        self.p, self.r = p, radius
+        self.side = max(radius, 1e-9) + 2 * TOL
+        self.origin = lo - 2 * self.side
+        self.nb = (np.ceil((hi - self.origin) / self.side) + 3).astype(np.int64)
+        pb = np.clip(((p - self.origin) / self.side).astype(np.int64), 0, self.nb - 1)
         key = (pg.astype(np.int64) * self.nb[1] + pb[:, 1]) * self.nb[0] + pb[:, 0]
         self.order = np.argsort(key)
         self.skey = key[self.order]
@@ -136,7 +139,7 @@ class BinIndex:
     def query(self, q: Array, qg: Array) -> tuple[Array, Array]:
         if len(q) == 0 or len(self.p) == 0:
             return np.zeros(0, int), np.zeros(0, int)
-        qb = np.clip(((q - self.origin) / self.r).astype(np.int64), 1, self.nb - 2)
+        qb = np.clip(((q - self.origin) / self.side).astype(np.int64), 1, self.nb - 2)
         base = (qg.astype(np.int64) * self.nb[1] + qb[:, 1]) * self.nb[0] + qb[:, 0]
         rows, cols = [], []
         for dy in (-1, 0, 1):
@@ -153,7 +156,7 @@ class BinIndex:
         if not rows:
             return np.zeros(0, int), np.zeros(0, int)
         i, j = np.concatenate(rows), np.concatenate(cols)
-        keep = ((self.p[j] - q[i]) ** 2).sum(1) <= self.r * self.r + 1e-12
+        keep = within(((self.p[j] - q[i]) ** 2).sum(1), self.r)
         return i[keep], j[keep]
 
 
@@ -238,7 +241,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     cc = _cached(pr, "clouds", lambda: cloud_centres(pr))
     if cc.shape[1]:
         cen = cc[slot_epoch]  # (S, T, 2)
-        ok = ((cen - slot_uav[:, None, :]) ** 2).sum(-1) <= s.r_for**2
+        ok = s.in_for(slot_uav[:, None, :], cen)
         s2, t2 = np.nonzero(ok)
         cand_s.append(s2)
         cand_aim.append(cen[s2, t2])

@@ -20,32 +20,12 @@ import numpy as np
 
 from .belief import GridSpec
 from .graph import Graph
+from .sensor import Looks, SensorModel, log_nondetect
+
+__all__ = ["AgentState", "HorizonProblem", "Route", "RouteNode", "SensorModel"]
 
 Array = np.ndarray
 FORMAT_VERSION = 1
-
-
-@dataclass(frozen=True)
-class SensorModel:
-    """FOV/FOR discs, P_D and slew (paper 2, 2.4)."""
-
-    r_fov: float
-    r_for: float
-    p_detect: float
-    range_falloff: float = 0.0
-    period: float = 15.0
-    slew_km: float | None = None
-
-    def p_d(self, uav: Array, aim: Array) -> Array:
-        """P_D of a task aimed at ``aim`` from ``uav``: p * (1 - falloff * ground range / r_for)."""
-        if self.range_falloff == 0.0:
-            return np.full(np.shape(aim)[:-1], self.p_detect)
-        d = np.linalg.norm(np.asarray(aim) - np.asarray(uav), axis=-1)
-        return self.p_detect * (1.0 - self.range_falloff * np.minimum(d / self.r_for, 1.0))
-
-    @property
-    def constant_pd(self) -> bool:
-        return self.range_falloff == 0.0
 
 
 @dataclass(frozen=True)
@@ -139,12 +119,20 @@ class HorizonProblem:
             out.__dict__["trees"] = self.__dict__["trees"]
         return out
 
+    @property
+    def fixed_looks(self) -> Looks:
+        """The earlier agents' fixed sensor tasks S_0 (eq 15) as one record."""
+        return Looks(self.fixed_epoch, self.fixed_aim, self.fixed_pd)
+
+    def log_nondetect(self, looks: Looks) -> Array:
+        """sum of log(1 - P_D) over the looks covering each element, cells then particles."""
+        return log_nondetect(self.grid, self.part_pos, self.sensor.r_fov, looks)
+
     @cached_property
     def weights(self) -> Array:
-        """Element weights (cells, then particles) conditioned on the fixed looks (eq 15)."""
-        from .evaluate import element_weights
-
-        return element_weights(self)
+        """Element weights w_i (cells, then particles) conditioned on the fixed looks (eq 15)."""
+        w = np.concatenate([self.cell_w, self.part_w])
+        return w * np.exp(self.log_nondetect(self.fixed_looks))
 
     @cached_property
     def step_km(self) -> float:

@@ -296,3 +296,25 @@ def test_coupled_exact_on_one_element_tasks():
 def test_plan_gbmps_rejects_unknown_method():
     with pytest.raises(ValueError, match="method"):
         plan_gbmps(make_problem(0), "magic")
+
+
+def test_path_scorer_is_injected():
+    """Any object with ``table`` and ``score`` drives GBMPS: here one that wants each agent's
+    last candidate path; the schedule on it is still the optimised one, scored by evaluate."""
+    from searchopt.planners.gbmps import COUPLED, PathScores
+
+    class LastPath:
+        def table(self, pr):
+            return None
+
+        def score(self, pr, a, u, lt):
+            r = np.zeros(len(pr.routes(a)))
+            r[-1] = 1.0
+            return PathScores(r)
+
+    pr = make_problem(2, n_agents=2, n_particles=4, scale=2.0)
+    plan = plan_gbmps(pr, LastPath())
+    assert [ap.path for ap in plan.agents] == [pr.routes(a)[-1].path for a in range(2)]
+    assert evaluate(pr, plan).reward > 0
+    # the named strategies are the same objects as the injected ones
+    assert plan_gbmps(pr, COUPLED) == plan_gbmps(pr, "coupled")

@@ -13,11 +13,12 @@ import time
 
 import numpy as np
 
-from ..evaluate import TOL, evaluate
+from ..evaluate import evaluate
 from ..looks import LookTable, build_looks
 from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
+from ..sensor import log_miss
 
 Array = np.ndarray
 
@@ -25,7 +26,7 @@ Array = np.ndarray
 def agent_schedules(lt: LookTable, a: int, cap: int = 10**7) -> list[tuple[int, tuple[int, ...]]]:
     """All (route, candidate-or--1 per route slot) of agent a that keep the slew limit."""
     pr = lt.problem
-    slew = pr.sensor.slew_km
+    sensor = pr.sensor
     out: list[tuple[int, tuple[int, ...]]] = []
     last0 = pr.agents[a].last_aim
     for r in range(len(pr.routes(a))):
@@ -49,11 +50,7 @@ def agent_schedules(lt: LookTable, a: int, cap: int = 10**7) -> list[tuple[int, 
             rec(k + 1, last, last_e, (*acc, -1))
             for c in range(int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])):
                 q = lt.cand_aim[c]
-                if (
-                    slew is not None
-                    and last is not None
-                    and float(np.hypot(*(q - last))) > slew * (e - last_e) + TOL
-                ):
+                if not sensor.slew_ok(q, last, e - last_e):
                     continue
                 rec(k + 1, q, e, (*acc, c))
 
@@ -84,7 +81,7 @@ def solve(problem: HorizonProblem, budget: object = None, limit: int = 2_000_000
     if int(np.prod([len(s) for s in scheds])) > limit:
         raise ValueError("too many joint plans for brute force")
     n_el = len(lt.w)
-    lg = np.log1p(-np.minimum(lt.cand_pd, 1 - 1e-15))
+    lg = log_miss(lt.cand_pd)
     mats, times = [], []
     for a, sc in enumerate(scheds):
         m = np.zeros((len(sc), n_el))

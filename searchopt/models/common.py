@@ -27,7 +27,7 @@ from typing import Protocol
 import numpy as np
 
 from ..budget import STALL_ROUNDS, Budget
-from ..evaluate import TOL, evaluate
+from ..evaluate import evaluate
 from ..looks import LookTable, build_looks
 from ..plan import AgentPlan, Plan
 from ..planners.gbmps import plan_gbmps
@@ -339,9 +339,9 @@ def chain_maps(lt: LookTable, a: int) -> list[dict[int, int]]:
 def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
     """README "Slew": x_c + sum_{far c'} x_c' - sum_{slots between} y <= 1 (and vs last_aim)."""
     pr = lt.problem
-    slew = pr.sensor.slew_km
+    sensor = pr.sensor
     rows: list[Row] = []
-    if slew is None:
+    if sensor.slew_km is None:
         return rows
     for a in range(pr.n_agents):
         maps = chain_maps(lt, a)
@@ -354,9 +354,9 @@ def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
                 if hi == lo:
                     continue
                 if last is not None:
-                    d = np.linalg.norm(lt.cand_aim[lo:hi] - np.asarray(last), axis=1)
+                    ok = sensor.slew_ok(lt.cand_aim[lo:hi], np.asarray(last), e + 1)
                     before = y0 + np.array([cm[k] for k in range(e) if k in cm], int)
-                    for j in np.flatnonzero(d > slew * (e + 1) + TOL):
+                    for j in np.flatnonzero(~ok):
                         if len(before) == 0:
                             ub[lo + j] = 0.0
                         else:
@@ -375,10 +375,7 @@ def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
                     lo2, hi2 = int(lt.slot_ptr[sp]), int(lt.slot_ptr[sp + 1])
                     if hi2 == lo2:
                         continue
-                    d2 = np.linalg.norm(
-                        lt.cand_aim[lo:hi, None] - lt.cand_aim[None, lo2:hi2], axis=2
-                    )
-                    far = d2 > slew * g + TOL
+                    far = ~sensor.slew_ok(lt.cand_aim[lo:hi, None], lt.cand_aim[None, lo2:hi2], g)
                     if not far.any():
                         continue
                     mid = y0 + np.array([cm[k] for k in range(e - g + 1, e) if k in cm], int)

@@ -5,12 +5,12 @@ from __future__ import annotations
 from ..problem import HorizonProblem
 from ..registry import Budget
 from ..result import SolveResult
-from .gbmps import solve_gbmps
+from .gbmps import COUPLED, DECOUPLED, solve_gbmps
 
 
 def decoupled(problem: HorizonProblem, budget: Budget) -> SolveResult:
-    return solve_gbmps(problem, "decoupled", "decoupled")
+    return solve_gbmps(problem, DECOUPLED, "decoupled")
 
 
 def coupled(problem: HorizonProblem, budget: Budget) -> SolveResult:
-    return solve_gbmps(problem, "coupled", "coupled")
+    return solve_gbmps(problem, COUPLED, "coupled")

@@ -5,14 +5,20 @@ agents 1..a-1 (sequential conditional cooperation, eqs 15, 16). Candidate paths 
 the average reward r(P)/c(P) (eq 18, objective "rate") or by r(P) (objective "reward"), where
 c(P) is the planned flight time of the agent's whole route (committed part and path).
 
-* decoupled (method 1): r(P) is the FOR(P) reward (17), P_D(P) = the sensor's P_D; the real
-  schedule is optimised afterwards on the chosen path only.
-* coupled (method 2): r(P) is the reward of a schedule optimised on every candidate path.
+How paths are scored is injected (a :class:`PathScorer`, as a Stone Soup sensor manager takes a
+reward function), not chosen by a flag inside the loop:
+
+* :class:`ForScorer`, decoupled (method 1): r(P) is the FOR(P) reward (17), P_D(P) = the
+  sensor's P_D; the real schedule is optimised afterwards on the chosen path only.
+* :class:`ScheduleScorer`, coupled (method 2): r(P) is the reward of a schedule optimised on
+  every candidate path (16).
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -51,6 +57,64 @@ def for_scores(pr: HorizonProblem, a: int, u: Array) -> Array:
     return out
 
 
+@dataclass(frozen=True)
+class PathScores:
+    """r(P) of every candidate path of one agent, and optionally a schedule on each path that
+    the final schedule optimisation starts from (one candidate id or -1 per route slot)."""
+
+    rewards: Array
+    starts: list[Array] | None = None
+
+
+class PathScorer(Protocol):
+    """How GBMPS scores an agent's candidate paths (3.1 step 5), given the remaining mass u.
+
+    ``table`` builds the look table shared by all agents before planning (None: the planner
+    builds the tasks of each chosen path only); ``score`` returns r(P) for every route.
+    """
+
+    def table(self, pr: HorizonProblem) -> LookTable | None: ...
+
+    def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores: ...
+
+
+class ForScorer:
+    """Decoupled (method 1): r(P) is the FOR(P) reward, eq (17), with P_D(P) the sensor's P_D."""
+
+    def table(self, pr: HorizonProblem) -> LookTable | None:
+        return None
+
+    def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
+        return PathScores(for_scores(pr, a, u))
+
+
+class ScheduleScorer:
+    """Coupled (method 2): r(P) is the reward (16) of a greedy schedule optimised on every path."""
+
+    def table(self, pr: HorizonProblem) -> LookTable | None:
+        return build_looks(pr)
+
+    def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
+        if lt is None:
+            raise ValueError("the coupled scorer needs the look table of every path")
+        rewards, choices = tree_greedy(lt, a, u)
+        return PathScores(rewards, choices)
+
+
+DECOUPLED = ForScorer()
+COUPLED = ScheduleScorer()
+SCORERS: dict[str, PathScorer] = {"decoupled": DECOUPLED, "coupled": COUPLED}
+
+
+def scorer_named(name: str | PathScorer) -> PathScorer:
+    """The scorer itself, or the one registered under ``name`` ("coupled", "decoupled")."""
+    if not isinstance(name, str):
+        return name
+    if name not in SCORERS:
+        raise ValueError(f"unknown GBMPS method {name!r} (known: {', '.join(SCORERS)})")
+    return SCORERS[name]
+
+
 def _pick(pr: HorizonProblem, a: int, scores: Array) -> int:
     if pr.objective == "rate":
         times = np.array([r.length_km / pr.speed for r in pr.routes(a)])
@@ -58,27 +122,21 @@ def _pick(pr: HorizonProblem, a: int, scores: Array) -> int:
     return int(np.argmax(scores))
 
 
-def plan_gbmps(pr: HorizonProblem, method: str, lt: LookTable | None = None) -> Plan:
-    """Sequential GBMPS plan for all agents of ``pr``.
+def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | None = None) -> Plan:
+    """Sequential GBMPS plan for all agents of ``pr``, paths scored by ``scorer``.
 
-    Without a given look table the decoupled method builds the tasks of each chosen path only.
+    ``lt`` is a look table of all paths built beforehand (default: the scorer's own ``table``);
+    without one, the tasks of each chosen path are built after the path is chosen.
     """
-    if method not in ("coupled", "decoupled"):
-        raise ValueError(f"unknown GBMPS method {method!r}")
-    full = build_looks(pr) if lt is None and method == "coupled" else lt
+    sc = scorer_named(scorer)
+    full = sc.table(pr) if lt is None else lt
     u = pr.weights.copy()
     agents = []
     for a in range(pr.n_agents):
-        if method == "coupled":
-            assert full is not None
-            table = full
-            rewards, choices = tree_greedy(table, a, u)
-            r = _pick(pr, a, rewards)
-            start: Array | None = choices[r]
-        else:
-            r = _pick(pr, a, for_scores(pr, a, u))
-            table = full if full is not None else build_looks(pr, {a: pr.routes(a)[r].nodes})
-            start = None
+        scores = sc.score(pr, a, u, full)
+        r = _pick(pr, a, scores.rewards)
+        table = full if full is not None else build_looks(pr, {a: pr.routes(a)[r].nodes})
+        start = None if scores.starts is None else scores.starts[r]
         choice = best_schedule(table, a, table.route_slots(a, r), u, start=start)
         for c in choice[choice >= 0]:
             table.apply(u, int(c))
@@ -90,10 +148,12 @@ def plan_gbmps(pr: HorizonProblem, method: str, lt: LookTable | None = None) -> 
     return Plan(tuple(agents))
 
 
-def solve_gbmps(pr: HorizonProblem, method: str, name: str) -> SolveResult:
+def solve_gbmps(pr: HorizonProblem, scorer: PathScorer | str, name: str) -> SolveResult:
+    """One GBMPS plan as a SolveResult: look-table build and planning timed apart."""
+    sc = scorer_named(scorer)
     t0 = time.perf_counter()
-    lt = build_looks(pr) if method == "coupled" else None
+    lt = sc.table(pr)
     t1 = time.perf_counter()
-    plan = plan_gbmps(pr, method, lt)
+    plan = plan_gbmps(pr, sc, lt)
     t2 = time.perf_counter()
     return SolveResult(name, "feasible", plan, evaluate(pr, plan).objective, None, t1 - t0, t2 - t1)

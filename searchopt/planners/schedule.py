@@ -26,11 +26,7 @@ Array = np.ndarray
 
 
 def _feasible(lt: LookTable, lo: int, hi: int, last: Array | None, gap: int) -> Array:
-    slew = lt.problem.sensor.slew_km
-    if slew is None or last is None:
-        return np.ones(hi - lo, bool)
-    d = np.linalg.norm(lt.cand_aim[lo:hi] - last, axis=1)
-    return d <= slew * gap + 1e-6
+    return lt.problem.sensor.slew_ok(lt.cand_aim[lo:hi], last, gap)
 
 
 def greedy_slots(
@@ -185,8 +181,7 @@ def _neighbours_ok(
     hi: int,
     last0: tuple[float, float] | None,
 ) -> Array:
-    slew = lt.problem.sensor.slew_km
-    assert slew is not None
+    sensor = lt.problem.sensor
     ok = np.ones(hi - lo, bool)
     e = int(lt.slot_epoch[slots[k]])
     before = [j for j in range(k) if choice[j] >= 0]
@@ -195,11 +190,10 @@ def _neighbours_ok(
         prev, pe = lt.cand_aim[choice[j]], int(lt.slot_epoch[slots[j]])
     else:
         prev, pe = (None if last0 is None else np.asarray(last0)), -1
-    if prev is not None:
-        ok &= np.linalg.norm(lt.cand_aim[lo:hi] - prev, axis=1) <= slew * (e - pe) + 1e-6
+    ok &= sensor.slew_ok(lt.cand_aim[lo:hi], prev, e - pe)
     after = [j for j in range(k + 1, len(choice)) if choice[j] >= 0]
     if after:
         j = after[0]
         nxt, ne = lt.cand_aim[choice[j]], int(lt.slot_epoch[slots[j]])
-        ok &= np.linalg.norm(lt.cand_aim[lo:hi] - nxt, axis=1) <= slew * (ne - e) + 1e-6
+        ok &= sensor.slew_ok(lt.cand_aim[lo:hi], nxt, ne - e)
     return ok
