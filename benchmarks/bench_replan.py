@@ -25,9 +25,11 @@ import numpy as np
 from searchopt.config import load_scenario
 from searchopt.looks import build_looks
 from searchopt.planners.gbmps import plan_gbmps
-from searchopt.simulation import Simulator
+from searchopt.resources import scenario_path
+from searchopt.simulation import Simulator, simulate
+from searchopt.world import snapshot
 
-SCENARIO = Path(__file__).parents[1] / "experiments" / "scenarios" / "paper.toml"
+SCENARIO = scenario_path("paper")
 
 
 def replan_times(seeds: int, every: int = 6) -> dict:
@@ -41,9 +43,9 @@ def replan_times(seeds: int, every: int = 6) -> dict:
                 for name in rows:
                     for _ in range(3):
                         t0 = time.perf_counter()
-                        sim._regenerate()
+                        sim.world.regenerate_graph()
                         t1 = time.perf_counter()
-                        pr = sim.problem([0, 1, 2, 3], fixed=False)
+                        pr = snapshot(sim.world, fixed=False)
                         _ = pr.trees, pr.weights
                         t2 = time.perf_counter()
                         lt = build_looks(pr) if name == "coupled" else None
@@ -74,10 +76,9 @@ def mission_times(seeds: int) -> dict:
     walls, replans = [], []
     for seed in range(seeds):
         t0 = time.perf_counter()
-        sim = Simulator(sc, planner="coupled", agents=4, seed=seed)
-        sim.run()
+        res = simulate(sc, planner="coupled", agents=4, seed=seed)
         walls.append(time.perf_counter() - t0)
-        replans.append(sim.replans)
+        replans.append(res.replans)
     return {"wall_s_median": float(np.median(walls)), "wall_s": walls, "replans": replans}
 
 

@@ -9,7 +9,6 @@ the target directory and moved into place, so a failed run never leaves a partia
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import math
 import os
@@ -150,16 +149,11 @@ def _fmt(x: float | None, spec: str = ".6g") -> str:
 
 # ---- scenario options --------------------------------------------------------------------------
 def _usable(name: str) -> bool:
-    """True if the entry's backend is installed and its module can be imported."""
-    from .registry import REGISTRY
+    """True if the solver behind solver or planner ``name`` can run here."""
+    from .registry import PLANNERS, SOLVERS
 
-    spec = REGISTRY[name]
-    if not spec.available():
-        return False
-    try:
-        return importlib.util.find_spec(spec.target.split(":")[0]) is not None
-    except (ImportError, ValueError):
-        return False
+    entry = SOLVERS.get(name) or SOLVERS[PLANNERS[name].solver]
+    return entry.available()
 
 
 def _scenario(args: argparse.Namespace) -> Scenario:
@@ -195,9 +189,12 @@ def _scenario(args: argparse.Namespace) -> Scenario:
 # ---- commands ----------------------------------------------------------------------------------
 def cmd_simulate(args: argparse.Namespace) -> int:
     """Run one receding-horizon mission; print its metrics, optionally save plots."""
-    from .simulation import Simulator
+    from .simulation import simulate
 
     sc = _scenario(args)
+    at = args.snapshot_at
+    if at is not None and not (math.isfinite(at) and at >= 0):
+        raise CliError(args.scenario, "--snapshot-at", f"must be a time >= 0 s, got {at}")
     out = Path(args.out) if args.out else None
     if out is not None:
         if out.exists() and not out.is_dir():
@@ -206,15 +203,15 @@ def cmd_simulate(args: argparse.Namespace) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as e:
             raise CliError(out, "--out", f"cannot create directory: {e.strerror or e}") from None
-    sim = Simulator(sc)
     progress = not args.json and not args.no_progress and sys.stderr.isatty()
-    metrics = sim.run(progress=progress)
+    res = simulate(sc, progress=progress, snapshot_at=at)
+    metrics = res.metrics()
     if out is not None:
         from . import plots
 
         _write_json(out / "metrics.json", metrics)
-        _atomic_write(out / "snapshot.png", lambda tmp: plots.snapshot(sim, tmp))
-        _atomic_write(out / "cdp.png", lambda tmp: plots.cdp_plot(sim, tmp, sim.t_detect))
+        _atomic_write(out / "snapshot.png", lambda tmp: plots.save(plots.snapshot(res), tmp))
+        _atomic_write(out / "cdp.png", lambda tmp: plots.save(plots.cdp_plot(res), tmp))
     if args.json:
         _print_json(metrics)
         return 0
@@ -238,22 +235,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 
 def cmd_instance(args: argparse.Namespace) -> int:
     """Save the HorizonProblem met at planning call number --epoch of a simulated run."""
-    from .simulation import Simulator
+    from .simulation import planning_instances
 
     if args.epoch < 0:
         raise CliError(args.scenario, "--epoch", f"must be >= 0, got {args.epoch}")
     sc = _scenario(args)
-    sim = Simulator(sc)
-    while sim.replans < args.epoch + 1:
-        if sim.step():
-            raise CliError(
-                args.scenario,
-                "--epoch",
-                f"the run ended after {sim.replans} planning call(s) "
-                f"(calls 0..{sim.replans - 1}); planning call {args.epoch} "
-                "never happens",
-            )
-    pr = sim.problem(list(range(sim.m)), fixed=False)
+    got = planning_instances(sc, [args.epoch])
+    if not got:
+        raise CliError(
+            args.scenario,
+            "--epoch",
+            f"the run ended before planning call {args.epoch}; it never happens",
+        )
+    pr = got[0]
     _atomic_write(args.out, pr.save)
     n_paths = sum(len(pr.routes(a)) for a in range(pr.n_agents))
     n_el = int((pr.cell_w != 0).sum()) + len(pr.part_w)
@@ -265,10 +259,28 @@ def cmd_instance(args: argparse.Namespace) -> int:
     return 0
 
 
+def _budget(args: argparse.Namespace) -> Any:
+    """The Budget of ``solve``'s --time-limit, --threads, --gap, --seed, --log."""
+    from .budget import DEFAULT_TIME_LIMIT, REL_GAP, Budget
+
+    f = args.problem
+    tl = DEFAULT_TIME_LIMIT if args.time_limit is None else args.time_limit
+    if not (math.isfinite(tl) and tl > 0):
+        raise CliError(f, "--time-limit", f"must be a positive number, got {tl}")
+    if args.threads is not None and args.threads < 1:
+        raise CliError(f, "--threads", f"must be >= 1, got {args.threads}")
+    gap = REL_GAP if args.gap is None else args.gap
+    if not (math.isfinite(gap) and 0 <= gap < 1):
+        raise CliError(f, "--gap", f"must be a relative gap in [0, 1), got {gap}")
+    if args.seed < 0:
+        raise CliError(f, "--seed", f"must be >= 0, got {args.seed}")
+    return Budget(time_limit=tl, threads=args.threads, seed=args.seed, rel_gap=gap, log=args.log)
+
+
 def cmd_solve(args: argparse.Namespace) -> int:
     """Solve one saved HorizonProblem with one registered solver."""
-    from .budget import DEFAULT_TIME_LIMIT, Budget
-    from .registry import REGISTRY, solver_names
+    from .budget import DEFAULT_TIME_LIMIT
+    from .registry import PLANNERS, SOLVERS, solver_names
 
     names = solver_names()
     if args.solver is None:
@@ -276,7 +288,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
     else:
         name = args.solver
         if name not in names:
-            why = "runs only inside `simulate`" if name in REGISTRY else "is not a solver"
+            why = "runs only inside `simulate`" if name in PLANNERS else "is not a solver"
             raise CliError(
                 args.problem, "--solver", f"{name!r} {why}; choose from {', '.join(names)}"
             )
@@ -286,25 +298,22 @@ def cmd_solve(args: argparse.Namespace) -> int:
                 "--solver",
                 f"solver {name!r} is not available (backend not installed)",
             )
-    tl = args.time_limit
-    if tl is not None and not (math.isfinite(tl) and tl > 0):
-        raise CliError(args.problem, "--time-limit", f"must be a positive number, got {tl}")
+    budget = _budget(args)
     pr = _load_problem(args.problem)
-    if tl is None:
-        tl = DEFAULT_TIME_LIMIT
-        if REGISTRY[name].exact:
-            print(
-                f"{PROG}: time limit {tl:g} s (the default; --time-limit SEC to change)",
-                file=sys.stderr,
-            )
+    if args.time_limit is None and SOLVERS[name].exact:
+        print(
+            f"{PROG}: time limit {DEFAULT_TIME_LIMIT:g} s (the default; --time-limit SEC to "
+            "change)",
+            file=sys.stderr,
+        )
     if args.pyomo_solver is not None:
         if name != "milp":
             raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")
         from .models.milp import solve_with
 
-        res = solve_with(pr, Budget(time_limit=tl), args.pyomo_solver)
+        res = solve_with(pr, budget, args.pyomo_solver)
     else:
-        res = REGISTRY[name].solve(pr, Budget(time_limit=tl))
+        res = SOLVERS[name].solve(pr, budget)
     summary = res.summary()
     if args.out:
         if res.plan is None:
@@ -364,22 +373,28 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
 
 def cmd_solvers(args: argparse.Namespace) -> int:
-    """List every registered planner/solver and whether it can run here."""
-    from .registry import REGISTRY, planner_names, solver_names
+    """List every registered solver and simulation preset and whether it can run here."""
+    from .registry import PLANNERS, SOLVERS
 
-    rows: list[dict[str, Any]] = [
-        {
-            "name": s.name,
-            "kind": "exact" if s.exact else "heuristic",
-            "available": _usable(s.name),
-            "solve": s.name in solver_names(),
-            "simulate": s.name in planner_names(),
-            "backend": s.backend,
-            "backend_installed": s.available(),
-            "description": s.description,
-        }
-        for s in REGISTRY.values()
-    ]
+    rows: list[dict[str, Any]] = []
+    for name in dict.fromkeys([*SOLVERS, *PLANNERS]):
+        entry = SOLVERS.get(name) or PLANNERS[name].entry
+        rows.append(
+            {
+                "name": name,
+                "kind": entry.kind,
+                "proves_bound": entry.proves_bound,
+                "available": entry.available(),
+                "solve": name in SOLVERS,
+                "simulate": name in PLANNERS,
+                "solver": entry.name,
+                "graph": PLANNERS[name].graph if name in PLANNERS else None,
+                "requires": list(entry.requires),
+                "description": PLANNERS[name].description
+                if name not in SOLVERS
+                else entry.description,
+            }
+        )
     if args.json:
         _print_json({"solvers": rows})
         return 0
@@ -403,12 +418,19 @@ def _scenario_opts(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, metavar="S", help="random seed (overrides mission.seed)")
 
 
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(
         prog=PROG,
         description="Cooperative UAV target search "
         "(Collins, Riehl & Vegdahl 2007): GBMPS beside exact models.",
     )
+    ap.add_argument("--version", action="version", version=f"{PROG} {_version()}")
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("simulate", help="run one receding-horizon search mission")
@@ -417,6 +439,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", help="write metrics.json, snapshot.png, cdp.png here")
     p.add_argument("--json", action="store_true", help="print the metrics as one JSON object")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument(
+        "--snapshot-at",
+        type=float,
+        metavar="SECONDS",
+        help="draw snapshot.png (Figure 3) at this mission time (default: the end of the run)",
+    )
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("instance", help="dump the HorizonProblem of one planning call")
@@ -443,6 +471,17 @@ def build_parser() -> argparse.ArgumentParser:
         help="with --solver milp: any Pyomo solver name (default appsi_highs); "
         "an unavailable one is reported with status error",
     )
+    p.add_argument(
+        "--threads", type=int, metavar="N", help="solver threads (default: the backend's choice)"
+    )
+    p.add_argument(
+        "--gap",
+        type=float,
+        metavar="REL",
+        help="relative optimality gap (default 1e-6; the absolute gap is 1e-12, searchopt.budget)",
+    )
+    p.add_argument("--seed", type=int, default=0, metavar="S", help="solver random seed")
+    p.add_argument("--log", action="store_true", help="show the solver's own log on stdout")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     p.add_argument("--out", metavar="PLAN.json", help="save the plan")
     p.set_defaults(func=cmd_solve)

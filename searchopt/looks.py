@@ -219,7 +219,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     su: list[list[float]] = []
     node_slots = []
     for a in range(pr.n_agents):
-        nodes, _ = pr.trees[a]
+        nodes = pr.nodes(a)
         per_node = []
         for n, node in enumerate(nodes):
             ep = np.asarray(node.epochs, int)

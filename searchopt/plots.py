@@ -6,9 +6,8 @@ selects or opens a display backend.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -16,8 +15,10 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
+from .simulation import Frame, SimulationResult
+
 if TYPE_CHECKING:
-    from .simulation import Agent, Simulator
+    from matplotlib.axes import Axes
 
 Array = np.ndarray
 DPI = 150
@@ -31,49 +32,43 @@ def _figure(w: float, h: float) -> Figure:
     return fig
 
 
-def _save(fig: Figure, path: str | Path) -> None:
+def save(fig: Figure, path: str | Path) -> None:
+    """Write a figure as PNG."""
     fig.savefig(str(path), format="png", dpi=DPI)
 
 
-def _immediate(sim: Simulator, ag: Agent) -> tuple[Array, Array]:
-    """Waypoints still ahead (V, 2) and the aims scheduled on the edge being flown (L, 2)."""
-    pts = np.asarray(ag.route_pts, float).reshape(-1, 2)
-    if len(pts) < 2 or ag.plan is None:
-        way = sim.graph.positions[list(ag.committed)]
-        return np.asarray(way, float).reshape(-1, 2), np.zeros((0, 2))
-    cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
-    nxt = int(np.searchsorted(cum, ag.flown + 1e-9, side="right"))
-    nxt = min(nxt, len(pts) - 1)
-    step = sim.sc.uav.speed_km_s * sim.sensor.period
-    j0 = max(sim.k - ag.plan_k, 0)
-    aims = [
-        q
-        for j, q in enumerate(ag.plan.aims)
-        if j >= j0 and q is not None and j * step < cum[nxt] - 1e-9
-    ]
-    return pts[nxt:], np.asarray(aims, float).reshape(-1, 2)
+def _axes(ax: Axes | None, w: float, h: float) -> tuple[Figure, Axes]:
+    if ax is not None:
+        fig = ax.get_figure()
+        assert isinstance(fig, Figure)
+        return fig, ax
+    fig = _figure(w, h)
+    return fig, fig.add_subplot()
 
 
-def snapshot(sim: Simulator, path: str | Path) -> None:
-    """The search display at the simulator's current instant, written as a PNG (Figure 3).
+def snapshot(frame: Frame | SimulationResult, ax: Axes | None = None) -> Figure:
+    """The search display at one instant of a run (Figure 3); returns the Figure.
 
     Belief grid as an image, particles as black dots (light ones hidden), graph G_k, agents as
     solid circles, waypoints as diamonds joined by dashed lines, open circles for the FOV
     footprints of the tasks scheduled on the immediate edge, each agent's FOR, the truth target.
+    A :class:`SimulationResult` is drawn at its frame (``simulate(..., snapshot_at=...)``).
     """
-    b, g, sc = sim.belief, sim.graph, sim.sc
-    w, h = sc.region.width_km, sc.region.height_km
-    fig = _figure(8.0, 7.0)
-    ax = fig.add_subplot()
-    img = np.asarray(b.w_grid, float).reshape(b.grid.ny, b.grid.nx)
+    fr = frame.frame if isinstance(frame, SimulationResult) else frame
+    if fr is None:
+        raise ValueError("the result holds no frame")
+    g = fr.graph
+    w, h = fr.region
+    fig, ax = _axes(ax, 8.0, 7.0)
+    img = np.asarray(fr.w_grid, float).reshape(fr.grid_shape)
     # the cells tile R exactly; vmax above the maximum keeps unsearched cells mid-blue
     im = ax.imshow(
         img,
         origin="lower",
-        extent=(0, b.grid.width, 0, b.grid.height),
+        extent=(0, w, 0, h),
         cmap="Blues",
         vmin=0.0,
-        vmax=1.6 * max(float(img.max()), 0.05 / b.grid.n),
+        vmax=1.6 * max(float(img.max()), 0.05 / img.size),
         interpolation="nearest",
         zorder=0,
     )
@@ -88,20 +83,20 @@ def snapshot(sim: Simulator, path: str | Path) -> None:
     ax.scatter(g.positions[act, 0], g.positions[act, 1], s=9, color="0.4", zorder=2)
 
     # particles above the display threshold
-    if len(b.w_part):
-        show = b.w_part >= PARTICLE_FRACTION * float(b.w_part.max())
-        ax.scatter(b.pos[show, 0], b.pos[show, 1], s=2.5, color="black", lw=0, zorder=3)
+    if len(fr.w_part):
+        show = fr.w_part >= PARTICLE_FRACTION * float(fr.w_part.max())
+        ax.scatter(
+            fr.particles[show, 0], fr.particles[show, 1], s=2.5, color="black", lw=0, zorder=3
+        )
 
     colours = [f"C{i}" for i in range(10)]
-    r_for, r_fov = sc.r_for, sc.r_fov
+    r_for, r_fov = fr.r_for, fr.r_fov
     handles: list[Line2D] = []
-    for j, ag in enumerate(sim.agents):
+    for j, (p, way, aims) in enumerate(zip(fr.agents, fr.waypoints, fr.aims, strict=True)):
         c = colours[(j + 1) % len(colours)]
         handles.append(
             Line2D([], [], marker="o", ls="", color=c, mec="black", ms=8, label=f"UAV {j + 1}")
         )
-        way, aims = _immediate(sim, ag)
-        p = np.asarray(ag.position, float)
         line = np.vstack([p[None], way])
         ax.plot(line[:, 0], line[:, 1], ls="--", lw=1.3, color=c, zorder=4)
         ax.scatter(
@@ -121,10 +116,9 @@ def snapshot(sim: Simulator, path: str | Path) -> None:
             zorder=8,
         )
 
-    t = sim.cdp[-1][0] if sim.cdp else sim.k * sim.sensor.period
     ax.scatter(
-        [sim.truth[0]],
-        [sim.truth[1]],
+        [fr.truth[0]],
+        [fr.truth[1]],
         marker="*",
         s=220,
         color="gold",
@@ -132,10 +126,10 @@ def snapshot(sim: Simulator, path: str | Path) -> None:
         lw=0.8,
         zorder=9,
     )
-    detected = f", detected at T* = {sim.t_detect:.0f} s" if sim.t_detect is not None else ""
+    detected = f", detected at T* = {fr.t_detect:.0f} s" if fr.t_detect is not None else ""
     ax.set_title(
-        f"{sc.name}: {sim.spec.name}, M = {sim.m}  |  t = {t:.0f} s, "
-        f"CDP = {sim.belief.cdp:.3f}{detected}",
+        f"{fr.scenario}: {fr.planner}, M = {len(fr.agents)}  |  t = {fr.t:.0f} s, "
+        f"CDP = {fr.cdp:.3f}{detected}",
         fontsize=10,
     )
     ax.set_xlim(0, w)
@@ -174,35 +168,23 @@ def snapshot(sim: Simulator, path: str | Path) -> None:
         Line2D([], [], marker="*", ls="", color="gold", mec="black", ms=12, label="target"),
     ]
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize=8, frameon=False)
-    _save(fig, path)
+    return fig
 
 
-def _series(sim_or_series: Any) -> Array:
-    return np.asarray(getattr(sim_or_series, "cdp", sim_or_series), float).reshape(-1, 2)
-
-
-def cdp_plot(
-    sim_or_series: Simulator | Sequence[tuple[float, float]],
-    path: str | Path,
-    t_detect: float | None = None,
-) -> None:
-    """CDP against mission time (a simulator's ``.cdp`` or (t_s, cdp) pairs), T* marked."""
-    s = _series(sim_or_series)
-    fig = _figure(7.0, 4.2)
-    ax = fig.add_subplot()
+def cdp_plot(result: SimulationResult, ax: Axes | None = None) -> Figure:
+    """CDP against mission time, T* marked; returns the Figure."""
+    fig, ax = _axes(ax, 7.0, 4.2)
     # entry (t + T, c) is the CDP after the look taken during [t, t + T): steps-pre puts each
     # rise at the look's start, so a detection's jump sits on T*
-    ax.plot(s[:, 0], s[:, 1], color="C0", lw=1.8, drawstyle="steps-pre", label="CDP")
+    ax.plot(result.cdp_t, result.cdp, color="C0", lw=1.8, drawstyle="steps-pre", label="CDP")
+    t_detect = result.t_detect_s
     if t_detect is not None:
         ax.axvline(t_detect, color="C3", ls="--", lw=1.2, label=f"$T^*$ = {t_detect:.0f} s")
-    ax.set_xlim(0, max(float(s[:, 0].max()) if len(s) else 1.0, 1.0))
+    ax.set_xlim(0, max(float(result.cdp_t.max()) if len(result.cdp_t) else 1.0, 1.0))
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("cumulative detection probability")
-    spec, m = getattr(sim_or_series, "spec", None), getattr(sim_or_series, "m", None)
-    ax.set_title(
-        "CDP vs time" + (f" ({spec.name}, M = {m})" if spec is not None else ""), fontsize=10
-    )
+    ax.set_title(f"CDP vs time ({result.planner}, M = {result.agents})", fontsize=10)
     ax.grid(True, alpha=0.3)
     ax.legend(loc="lower right", fontsize=9)
-    _save(fig, path)
+    return fig

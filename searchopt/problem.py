@@ -4,14 +4,15 @@ Every planner, heuristic or exact, reads a :class:`HorizonProblem` and returns a
 :class:`~searchopt.plan.Plan`. The snapshot holds the agents and their committed waypoints, the
 candidate graph G_k, the belief elements (cell weights; particles with positions predicted at
 every measurement epoch by one fixed draw) and the earlier agents' fixed sensor tasks (eq 15).
-Candidate paths and the UAV position at every epoch along them are derived here, by the rules
-documented in ``models/README.md``, so that a JSON reader can recompute and check them.
+Candidate paths and the UAV position at every epoch along them are derived from these fields by
+:mod:`searchopt.routes`, by the rules documented in ``models/README.md``, so that a JSON reader
+can recompute and check them.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ import numpy as np
 
 from .belief import GridSpec
 from .graph import Graph
+from .routes import Route, RouteNode, RouteTree, candidate_paths, route_tree
 from .sensor import Looks, SensorModel, log_nondetect
 
 __all__ = ["AgentState", "HorizonProblem", "Route", "RouteNode", "SensorModel"]
@@ -36,29 +38,6 @@ class AgentState:
     committed: tuple[int, ...]
     previous: int | None = None
     last_aim: tuple[float, float] | None = None
-
-
-@dataclass(frozen=True, eq=False)
-class RouteNode:
-    """A node of an agent's route tree: the committed route (root) or one prefix of a path."""
-
-    parent: int
-    prefix: tuple[int, ...]
-    epochs: tuple[int, ...]
-    start_km: float
-    end_km: float
-    uav: Array  # (len(epochs), 2) UAV positions at the node's epochs
-
-
-@dataclass(frozen=True, eq=False)
-class Route:
-    """One candidate path P of an agent with the measurement epochs along its whole route."""
-
-    path: tuple[int, ...]
-    nodes: tuple[int, ...]
-    epochs: Array
-    uav: Array
-    length_km: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -79,6 +58,8 @@ class HorizonProblem:
     fixed_pd: Array = field(default_factory=lambda: np.zeros(0))
     t0: float = 0.0
     meta: dict[str, Any] = field(default_factory=dict)
+    # per agent; built here unless given (snapshot builds them first to size the prediction)
+    trees: tuple[RouteTree, ...] = field(default=(), repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.objective not in ("rate", "reward"):
@@ -91,6 +72,15 @@ class HorizonProblem:
             for v in ag.committed:
                 if not (0 <= v < len(self.graph.positions)) or not self.graph.active[v]:
                     raise ValueError(f"agents[{a}].committed vertex {v} is not in the graph")
+        step = self.step_km
+        given = self.trees
+        ok = len(given) == self.n_agents and all(
+            t.built_for(self.graph, ag, self.horizon, step)
+            for t, ag in zip(given, self.agents, strict=True)
+        )
+        if not ok:  # also after dataclasses.replace(agents=...): the old trees are not ours
+            trees = build_trees(self.graph, self.agents, self.horizon, step)
+            object.__setattr__(self, "trees", trees)
 
     @property
     def n_agents(self) -> int:
@@ -108,17 +98,6 @@ class HorizonProblem:
     def cell_centres(self) -> Array:
         return self.grid.centres()
 
-    def with_particles(self, part_pos: Array) -> HorizonProblem:
-        """The same instant with particle positions per epoch attached.
-
-        The route trees do not depend on the particles, so the copy keeps the ones already
-        derived (they fix how many epochs of predictions are needed in the first place).
-        """
-        out = replace(self, part_pos=part_pos)
-        if "trees" in self.__dict__:
-            out.__dict__["trees"] = self.__dict__["trees"]
-        return out
-
     @property
     def fixed_looks(self) -> Looks:
         """The earlier agents' fixed sensor tasks S_0 (eq 15) as one record."""
@@ -134,103 +113,33 @@ class HorizonProblem:
         w = np.concatenate([self.cell_w, self.part_w])
         return w * np.exp(self.log_nondetect(self.fixed_looks))
 
-    @cached_property
+    @property
     def step_km(self) -> float:
         """Ground distance flown per measurement period."""
         return self.speed * self.sensor.period
 
     # ---- candidate paths and route trees (3.1 step 5) ----------------------------------------
     def candidate_paths(self, a: int) -> list[tuple[int, ...]]:
-        """All l-edge walks on G_k from the last committed waypoint, no immediate U-turns.
-
-        A U-turn is allowed only at a dead end (a vertex whose only neighbour is the one it came
-        from), so every agent has at least one candidate path on a connected graph.
-        """
-        ag = self.agents[a]
-        prev = ag.committed[-2] if len(ag.committed) > 1 else ag.previous
-        paths: list[tuple[int, ...]] = [(ag.committed[-1],)]
-        prevs: list[int | None] = [prev]
-        for _ in range(self.horizon):
-            nxt: list[tuple[int, ...]] = []
-            nprev: list[int | None] = []
-            for p, pv in zip(paths, prevs, strict=True):
-                nb = [int(u) for u in self.graph.neighbors(p[-1])]
-                fwd = [u for u in nb if u != pv] or nb
-                for u in fwd:
-                    nxt.append((*p, u))
-                    nprev.append(p[-1])
-            paths, prevs = nxt, nprev
-        return paths
-
-    @cached_property
-    def trees(self) -> tuple[tuple[tuple[RouteNode, ...], tuple[Route, ...]], ...]:
-        """Per agent: (route-tree nodes, routes). Node 0 is the committed route."""
-        return tuple(self._tree(a) for a in range(self.n_agents))
+        """All l-edge walks of agent a (see :func:`searchopt.routes.candidate_paths`)."""
+        return candidate_paths(self.graph, self.agents[a], self.horizon)
 
     def routes(self, a: int) -> tuple[Route, ...]:
-        return self.trees[a][1]
+        return self.trees[a].routes
 
     def nodes(self, a: int) -> tuple[RouteNode, ...]:
-        return self.trees[a][0]
+        return self.trees[a].nodes
 
     def route_for(self, a: int, path: tuple[int, ...]) -> Route:
-        for r in self.routes(a):
-            if r.path == tuple(path):
-                return r
-        raise KeyError(path)
-
-    def _polyline(self, a: int) -> list[Array]:
-        ag = self.agents[a]
-        return [np.asarray(ag.position, float)] + [self.graph.positions[v] for v in ag.committed]
-
-    def _tree(self, a: int) -> tuple[tuple[RouteNode, ...], tuple[Route, ...]]:
-        pts = self._polyline(a)
-        seg = [float(np.linalg.norm(q - p)) for p, q in zip(pts[:-1], pts[1:], strict=True)]
-        lc = float(sum(seg))
-        step = self.step_km
-        nodes: list[RouteNode] = []
-        index: dict[tuple[int, ...], int] = {}
-
-        def epochs_in(s: float, e: float) -> tuple[int, ...]:
-            first = int(np.ceil(s / step - 1e-9))
-            return tuple(k for k in range(first, int(np.ceil(e / step - 1e-9))) if k * step < e)
-
-        ep0 = epochs_in(0.0, lc)
-        nodes.append(RouteNode(-1, (), ep0, 0.0, lc, _along(pts, np.asarray(ep0) * step)))
-        index[()] = 0
-        routes: list[Route] = []
-        pos = self.graph.positions
-        for path in self.candidate_paths(a):
-            chain, start = [0], lc
-            for j in range(1, len(path)):
-                pre = path[1 : j + 1]
-                p, q = pos[path[j - 1]], pos[path[j]]
-                end = start + float(np.linalg.norm(q - p))
-                if pre not in index:
-                    index[pre] = len(nodes)
-                    ep = epochs_in(start, end)
-                    f = (np.asarray(ep) * step - start) / max(end - start, 1e-12)
-                    uav = p + f[:, None] * (q - p) if ep else np.zeros((0, 2))
-                    nodes.append(RouteNode(index[path[1:j]], pre, ep, start, end, uav))
-                chain.append(index[pre])
-                start = end
-            ep_all = np.array([e for n in chain for e in nodes[n].epochs], dtype=int)
-            uav_all = np.concatenate([nodes[n].uav for n in chain]).reshape(-1, 2)
-            routes.append(Route(tuple(path), tuple(chain), ep_all, uav_all, start))
-        return tuple(nodes), tuple(routes)
+        return self.trees[a].route(path)
 
     def flight_time(self, a: int, path: tuple[int, ...]) -> float:
         """Planned flight time of agent a along its committed route and path (s)."""
         return self.route_for(a, path).length_km / self.speed
 
-    @cached_property
+    @property
     def required_epochs(self) -> int:
-        return max(
-            int(r.epochs.max()) + 1
-            for a in range(self.n_agents)
-            for r in self.routes(a)
-            if len(r.epochs)
-        )
+        """Epochs 0..n-1 that some candidate route reaches (the particle predictions needed)."""
+        return required_epochs(self.trees)
 
     # ---- JSON ------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
@@ -349,13 +258,12 @@ class HorizonProblem:
         return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
 
 
-def _along(points: list[Array], dist: Array) -> Array:
-    """Positions at arc lengths ``dist`` along the polyline through ``points``."""
-    pts = np.asarray(points, float)
-    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
-    keep = np.concatenate([[True], seg > 0])  # np.interp needs increasing abscissae
-    pts, seg = pts[keep], seg[seg > 0]
-    cum = np.concatenate([[0.0], np.cumsum(seg)])
-    if len(dist) == 0:
-        return np.zeros((0, 2))
-    return np.column_stack([np.interp(dist, cum, pts[:, 0]), np.interp(dist, cum, pts[:, 1])])
+def required_epochs(trees: tuple[RouteTree, ...]) -> int:
+    return max((t.n_epochs for t in trees), default=0)
+
+
+def build_trees(
+    graph: Graph, agents: tuple[AgentState, ...], horizon: int, step: float
+) -> tuple[RouteTree, ...]:
+    """The route tree of every agent (3.1 step 5), in agent order."""
+    return tuple(route_tree(graph, ag, horizon, step) for ag in agents)

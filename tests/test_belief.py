@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from searchopt.belief import Belief, GridSpec, Motion
 from searchopt.config import Scenario
-from searchopt.simulation import sensor_model
+from searchopt.world import sensor_model
 
 CELL = 1.5 / math.sqrt(2.0)
 W, H = 6.0, 4.0

@@ -83,8 +83,9 @@ def test_saved_instance_is_the_same_problem() -> None:
     again = HorizonProblem.from_dict(json.loads(json.dumps(pr.to_dict())))
     assert np.array_equal(again.part_pos, pr.part_pos)
     assert np.array_equal(again.cell_w, pr.cell_w)
+    one = Budget(time_limit=30, threads=1)  # one worker: CP-SAT's portfolio is not deterministic
     for mod in (milp, cpsat):
-        a, b = mod.solve(pr, Budget(time_limit=30)), mod.solve(again, Budget(time_limit=30))
+        a, b = mod.solve(pr, one), mod.solve(again, one)
         assert a.status == b.status == "optimal"
         assert a.objective == b.objective and a.bound == b.bound
         assert a.info["iterations"] == b.info["iterations"]

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from searchopt.cli import _usable, main
-from searchopt.registry import REGISTRY, solver_names
+from searchopt.registry import PLANNERS, SOLVERS, solver_names
 
 SMALL = Path(__file__).resolve().parents[1] / "experiments" / "scenarios" / "small.toml"
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -116,14 +116,13 @@ def test_instance_solve_evaluate_round_trip(
         ):
             assert key in s
         assert s["solver"] == solver and s["objective"] > 0
-        if REGISTRY[solver].exact:
-            assert s["status"] in ("optimal", "feasible", "time_limit")
-        if solver in ("milp", "cpsat"):  # joint exact models prove a bound
+        assert s["seed"] == 0 and "searchopt" in s["versions"]
+        if SOLVERS[solver].proves_bound:  # joint exact models prove a bound
+            assert s["status"] in ("optimal", "time_limit")
             assert s["bound"] >= s["objective"] - 1e-9
-        elif REGISTRY[solver].exact:  # sequential-exact: exact per agent, no joint bound
-            assert s["bound"] is None
-        else:
+        else:  # heuristics, sequential-exact among them: no joint bound, never "optimal"
             assert s["status"] == "feasible" and s["bound"] is None
+            assert s["termination"] == "completed" and s["solution"] == "feasible"
         ev = run_json(capsys, "evaluate", instance, plan, "--json")
         assert ev["objective"] == pytest.approx(s["objective"], rel=0, abs=1e-9)
         assert ev["reward"] == pytest.approx(sum(ev["agent_reward"]), abs=1e-12)
@@ -146,12 +145,16 @@ def test_instance_summary_and_unreachable_epoch(
 def test_solvers_lists_registry(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run(capsys, "solvers")
     assert code == 0
-    for name in REGISTRY:
+    names = list(dict.fromkeys([*SOLVERS, *PLANNERS]))
+    for name in names:
         assert name in out
     rows = run_json(capsys, "solvers", "--json")["solvers"]
-    assert [r["name"] for r in rows] == list(REGISTRY)
-    assert {r["name"]: r["kind"] for r in rows}["coupled"] == "heuristic"
-    assert all(r["kind"] == ("exact" if REGISTRY[r["name"]].exact else "heuristic") for r in rows)
+    assert [r["name"] for r in rows] == names
+    kinds = {r["name"]: r["kind"] for r in rows}
+    assert kinds["coupled"] == kinds["sequential-exact"] == kinds["static-lattice"] == "heuristic"
+    assert kinds["milp"] == kinds["exact-cpsat"] == "exact"
+    assert {r["name"] for r in rows if r["solve"]} == set(SOLVERS)
+    assert {r["name"] for r in rows if r["simulate"]} == set(PLANNERS)
 
 
 # ---- bad input ---------------------------------------------------------------------------------

@@ -120,6 +120,4 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     md = build_model(problem, lt)
     backend = CpsatBackend(md, budget)
     res = optimise(md, backend, budget, "cpsat", time.perf_counter() - t0, start)
-    res.info["scale"] = backend.S
-    res.info["rounding_error_bound"] = backend.err / backend.S
-    return res
+    return res.with_info(scale=backend.S, rounding_error_bound=backend.err / backend.S)

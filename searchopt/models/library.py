@@ -17,13 +17,14 @@ from pathlib import Path
 import numpy as np
 
 from ..belief import GridSpec
+from ..budget import Budget
 from ..config import load_scenario
 from ..graph import Graph
 from ..problem import AgentState, HorizonProblem, SensorModel
-from ..registry import Budget, get
+from ..registry import get
+from ..resources import instance_dir, scenario_path
 from ..simulation import Simulator
-
-ROOT = Path(__file__).resolve().parents[2]
+from ..world import snapshot
 
 
 def tiny_problem(
@@ -92,15 +93,14 @@ def scenario_problem(
     name: str, agents: int, steps: int = 0, seed: int = 0, **overrides: dict[str, object]
 ) -> HorizonProblem:
     """The HorizonProblem of a shipped scenario after ``steps`` simulator steps (coupled)."""
-    sc = load_scenario(ROOT / "experiments" / "scenarios" / f"{name}.toml")
+    sc = load_scenario(scenario_path(name))
     if overrides:
         sc = sc.with_overrides(**overrides)
     sim = Simulator(sc, planner="coupled", agents=agents, seed=seed)
     for _ in range(steps):
         if sim.step():
             break
-    pr = sim.problem(list(range(agents)), fixed=False)
-    return replace(pr, meta={**pr.meta, "steps": steps})
+    return snapshot(sim.world, fixed=False, meta={"planner": "coupled", "steps": steps})
 
 
 def paper_problem(
@@ -183,7 +183,7 @@ def main(argv: list[str] | None = None) -> None:
     from .milp import export
 
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--out", default=str(ROOT / "models" / "instances"))
+    ap.add_argument("--out", default=str(instance_dir()))
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="*", default=None)
     args = ap.parse_args(argv)

@@ -225,9 +225,7 @@ def solve_with(
     md = build_model(problem, lt)
     backend: Backend = PyomoBackend(md, budget, solver_name)
     build_s = time.perf_counter() - t0
-    res = optimise(md, backend, budget, name, build_s, start)
-    res.info["backend"] = solver_name
-    return res
+    return optimise(md, backend, budget, name, build_s, start).with_info(backend=solver_name)
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:

@@ -3,8 +3,8 @@
 Agent a's single-agent problem carries the fixed looks of the problem plus the schedules already
 chosen for agents 1..a-1; its optimum (MILP, :mod:`searchopt.models.milp`) is appended to them.
 For objective "rate" each subproblem maximises that agent's own r(P)/c(P) (eq 18), as GBMPS does.
-The joint plan is scored by ``evaluate``. It is a heuristic for the joint problem (bound None);
-"optimal" only says that every subproblem was solved to optimality.
+The joint plan is scored by ``evaluate``. It is a heuristic for the joint problem (bound None,
+status "feasible"); ``info["agent_status"]`` says whether every subproblem was proven optimal.
 """
 
 from __future__ import annotations
@@ -56,8 +56,9 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
         fa = np.concatenate([fa.reshape(-1, 2), aims]).reshape(-1, 2)
         fp = np.concatenate([fp, pd])
     plan = Plan(tuple(plans))
-    ok = all(s == "optimal" for s in statuses)
-    status = "optimal" if ok else ("time_limit" if "time_limit" in statuses else "feasible")
+    # a heuristic for the joint problem (no joint bound): never "optimal"; agent_status says
+    # whether every subproblem was proven
+    status = "time_limit" if "time_limit" in statuses else "feasible"
     return SolveResult(
         "sequential-exact",
         status,

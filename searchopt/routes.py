@@ -1,0 +1,156 @@
+"""Candidate paths and route trees of one planning instant (paper 3.1 step 5).
+
+An agent at ``position`` has committed to the waypoints ``committed``; its candidate paths are all
+l-edge walks on G_k from the last committed waypoint. The route tree shares their prefixes: node 0
+is the committed route, and every other node is one path prefix with the measurement epochs that
+fall on its last edge. Epochs fall at multiples of the step (speed x period) along the route from
+the UAV's position, and each edge owns the epochs of its half-open stretch [start, end). These
+rules are documented in models/README.md so that a JSON reader can recompute and check them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .graph import Graph
+
+if TYPE_CHECKING:
+    from .problem import AgentState
+
+Array = np.ndarray
+EPOCH_EPS = 1e-9  # an epoch exactly at an edge's end belongs to the next edge
+
+
+@dataclass(frozen=True, eq=False)
+class RouteNode:
+    """A node of an agent's route tree: the committed route (root) or one prefix of a path."""
+
+    parent: int
+    prefix: tuple[int, ...]
+    epochs: tuple[int, ...]
+    start_km: float
+    end_km: float
+    uav: Array  # (len(epochs), 2) UAV positions at the node's epochs
+
+
+@dataclass(frozen=True, eq=False)
+class Route:
+    """One candidate path P of an agent with the measurement epochs along its whole route."""
+
+    path: tuple[int, ...]
+    nodes: tuple[int, ...]
+    epochs: Array
+    uav: Array
+    length_km: float
+
+    def flight_time(self, speed: float) -> float:
+        """Planned flight time c(P) of the committed route and the path (s), eq (18)."""
+        return self.length_km / speed
+
+
+@dataclass(frozen=True, eq=False)
+class RouteTree:
+    """One agent's route tree: the nodes (0 = committed route) and one route per path.
+
+    It remembers what it was built from (graph, agent, horizon, step), so a problem handed a
+    tree can check that the tree is its own.
+    """
+
+    nodes: tuple[RouteNode, ...]
+    routes: tuple[Route, ...]
+    graph: Graph
+    agent: AgentState
+    horizon: int
+    step: float
+
+    def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
+        return (
+            self.graph is graph
+            and self.agent == agent
+            and self.horizon == horizon
+            and self.step == step
+        )
+
+    def route(self, path: tuple[int, ...]) -> Route:
+        path = tuple(path)
+        for r in self.routes:
+            if r.path == path:
+                return r
+        raise KeyError(path)
+
+    @property
+    def n_epochs(self) -> int:
+        """Epochs 0..n-1 that some route of this tree reaches."""
+        return max((int(r.epochs.max()) + 1 for r in self.routes if len(r.epochs)), default=0)
+
+
+def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple[int, ...]]:
+    """All l-edge walks on G_k from the last committed waypoint, no immediate U-turns.
+
+    A U-turn is allowed only at a dead end (a vertex whose only neighbour is the one it came
+    from), so every agent has at least one candidate path on a connected graph.
+    """
+    prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
+    paths: list[tuple[int, ...]] = [(agent.committed[-1],)]
+    prevs: list[int | None] = [prev]
+    for _ in range(horizon):
+        nxt: list[tuple[int, ...]] = []
+        nprev: list[int | None] = []
+        for p, pv in zip(paths, prevs, strict=True):
+            nb = [int(u) for u in graph.neighbors(p[-1])]
+            fwd = [u for u in nb if u != pv] or nb
+            for u in fwd:
+                nxt.append((*p, u))
+                nprev.append(p[-1])
+        paths, prevs = nxt, nprev
+    return paths
+
+
+def _epochs_in(s: float, e: float, step: float) -> tuple[int, ...]:
+    first = int(np.ceil(s / step - EPOCH_EPS))
+    return tuple(k for k in range(first, int(np.ceil(e / step - EPOCH_EPS))) if k * step < e)
+
+
+def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> RouteTree:
+    """The route tree of one agent, every candidate path's prefixes built once."""
+    pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
+    lc = float(sum(np.linalg.norm(q - p) for p, q in zip(pts[:-1], pts[1:], strict=True)))
+    ep0 = _epochs_in(0.0, lc, step)
+    nodes = [RouteNode(-1, (), ep0, 0.0, lc, along(pts, np.asarray(ep0) * step))]
+    index: dict[tuple[int, ...], int] = {(): 0}
+    routes: list[Route] = []
+    pos = graph.positions
+    for path in candidate_paths(graph, agent, horizon):
+        chain, start = [0], lc
+        for j in range(1, len(path)):
+            pre = path[1 : j + 1]
+            p, q = pos[path[j - 1]], pos[path[j]]
+            end = start + float(np.linalg.norm(q - p))
+            if pre not in index:
+                index[pre] = len(nodes)
+                ep = _epochs_in(start, end, step)
+                f = (np.asarray(ep) * step - start) / max(end - start, 1e-12)
+                uav = p + f[:, None] * (q - p) if ep else np.zeros((0, 2))
+                nodes.append(RouteNode(index[path[1:j]], pre, ep, start, end, uav))
+            chain.append(index[pre])
+            start = end
+        ep_all = np.array([e for n in chain for e in nodes[n].epochs], dtype=int)
+        uav_all = np.concatenate([nodes[n].uav for n in chain]).reshape(-1, 2)
+        routes.append(Route(tuple(path), tuple(chain), ep_all, uav_all, start))
+    return RouteTree(tuple(nodes), tuple(routes), graph, agent, horizon, step)
+
+
+def along(points: list[Array] | Array, dist: Array) -> Array:
+    """Positions at arc lengths ``dist`` along the polyline through ``points``."""
+    dist = np.asarray(dist, float)
+    pts = np.asarray(points, float)
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    keep = np.concatenate([[True], seg > 0])  # np.interp needs increasing abscissae
+    pts, seg = pts[keep], seg[seg > 0]
+    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    if len(dist) == 0:
+        return np.zeros((0, 2))
+    return np.column_stack([np.interp(dist, cum, pts[:, 0]), np.interp(dist, cum, pts[:, 1])])
