@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -112,7 +113,7 @@ def test_belief_scorer_and_tables_agree_on_a_boundary_particle():
     pos = pr.part_pos.copy()
     pos[e, 0] = aim + np.array([0.6, 0.45])  # |(0.6, 0.45)| = 0.75 = r_fov
     pos[e, 1] = aim + np.array([0.75 + 1e-6, 0.0])  # just outside
-    pr2 = pr.with_particles(pos)
+    pr2 = replace(pr, part_pos=pos)
     lt2 = build_looks(pr2)
     n = pr2.n_cells
     cov = set(lt2.covered(c).tolist()) if np.allclose(lt2.cand_aim[c], aim) else None
