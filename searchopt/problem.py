@@ -21,23 +21,13 @@ import numpy as np
 
 from .belief import GridSpec
 from .graph import Graph
-from .routes import Route, RouteNode, RouteTree, candidate_paths, route_tree
+from .routes import AgentState, Route, RouteNode, RouteTree, candidate_paths, route_tree
 from .sensor import Looks, SensorModel, log_nondetect
 
 __all__ = ["AgentState", "HorizonProblem", "Route", "RouteNode", "SensorModel"]
 
 Array = np.ndarray
 FORMAT_VERSION = 1
-
-
-@dataclass(frozen=True)
-class AgentState:
-    """A UAV at the planning instant: where it is and the waypoints it has committed to (3.1)."""
-
-    position: tuple[float, float]
-    committed: tuple[int, ...]
-    previous: int | None = None
-    last_aim: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,6 +71,16 @@ class HorizonProblem:
         if not ok:  # also after dataclasses.replace(agents=...): the old trees are not ours
             trees = build_trees(self.graph, self.agents, self.horizon, step)
             object.__setattr__(self, "trees", trees)
+
+    def __repr__(self) -> str:
+        paths = sum(len(t.routes) for t in self.trees)
+        return (
+            f"HorizonProblem(t0 = {self.t0:g} s, {self.n_agents} agent(s), horizon "
+            f"{self.horizon}, objective {self.objective}, {int(self.graph.active.sum())} "
+            f"vertices, {paths} candidate paths, {int((self.cell_w != 0).sum())} cells + "
+            f"{len(self.part_w)} particles, {self.n_epochs} epochs, "
+            f"{len(self.fixed_epoch)} fixed looks)"
+        )
 
     @property
     def n_agents(self) -> int:

@@ -11,17 +11,23 @@ rules are documented in models/README.md so that a JSON reader can recompute and
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .graph import Graph
 
-if TYPE_CHECKING:
-    from .problem import AgentState
-
 Array = np.ndarray
 EPOCH_EPS = 1e-9  # an epoch exactly at an edge's end belongs to the next edge
+
+
+@dataclass(frozen=True)
+class AgentState:
+    """A UAV at the planning instant: where it is and the waypoints it has committed to (3.1)."""
+
+    position: tuple[float, float]
+    committed: tuple[int, ...]
+    previous: int | None = None
+    last_aim: tuple[float, float] | None = None
 
 
 @dataclass(frozen=True, eq=False)

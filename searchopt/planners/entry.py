@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from ..budget import Budget
 from ..problem import HorizonProblem
-from ..registry import Budget
 from ..result import SolveResult
 from .gbmps import COUPLED, DECOUPLED, solve_gbmps
 
