@@ -340,26 +340,24 @@ def cmd_solve(args: argparse.Namespace) -> int:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     """Re-score a saved plan against a saved problem with the one scorer."""
-    from .evaluate import evaluate
+    from .evaluate import PlanError, evaluate
 
     pr = _load_problem(args.problem)
     plan = _load_plan(args.plan)
     try:
         ev = evaluate(pr, plan)
-    except (ValueError, KeyError, IndexError) as e:
-        msg = _one_line(str(e))
-        m = re.match(r"^(agents\[\d+\](?:\.\w+(?:\[\d+\])?)?) (.+)$", msg)
-        if m:
-            raise CliError(args.plan, m.group(1), m.group(2)) from None
-        if msg.startswith("plan has"):
-            raise CliError(args.plan, "agents", msg) from None
-        raise _from_exc(args.plan, e, "(plan)") from None
+    except PlanError as e:
+        # a fault of the instance itself (no predictions for an epoch) names the instance
+        where = args.problem if e.field.startswith("particles") else args.plan
+        raise CliError(where, e.field, e.reason) from None
     out = {
         "objective": ev.objective,
         "reward": ev.reward,
         "flight_time_s": ev.flight_time_s,
         "agent_reward": list(ev.agent_reward),
         "objective_kind": pr.objective,
+        "candidate_aims": not ev.off_candidate,
+        "off_candidate": [list(x) for x in ev.off_candidate],
     }
     if args.json:
         _print_json(out)
@@ -369,6 +367,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         f"  reward {ev.reward:.6g}   flight time {ev.flight_time_s:.1f} s   per agent "
         + ", ".join(f"{r:.4g}" for r in ev.agent_reward)
     )
+    if ev.off_candidate:
+        print(
+            f"  note: {len(ev.off_candidate)} aim(s) are not candidate aims (2.4): "
+            + ", ".join(f"agents[{a}].aims[{k}]" for a, k in ev.off_candidate[:5])
+        )
     return 0
 
 

@@ -24,34 +24,68 @@ from .sensor import TOL, Looks
 Array = np.ndarray
 
 
+class Violation(str):
+    """One broken constraint: ``"FIELD REASON"`` as text, with ``field`` and ``reason`` apart."""
+
+    field: str
+    reason: str
+
+    def __new__(cls, field: str, reason: str) -> Violation:
+        v = super().__new__(cls, f"{field} {reason}")
+        v.field, v.reason = field, reason
+        return v
+
+
 class PlanError(ValueError):
-    """A plan that breaks the problem's constraints."""
+    """A plan that breaks the problem's constraints; ``field`` and ``reason`` of the first."""
+
+    def __init__(self, violations: list[Violation]) -> None:
+        self.violations = tuple(violations)
+        first = self.violations[0]
+        self.field, self.reason = first.field, first.reason
+        more = len(self.violations) - 3
+        super().__init__("; ".join(self.violations[:3]) + (f" (+{more} more)" if more > 0 else ""))
 
 
 @dataclass(frozen=True)
 class Evaluation:
+    """The score of a plan (eq 16 for the team) and whether its aims are candidate aims.
+
+    ``off_candidate`` lists (agent, route epoch index) of aims that are feasible but not among
+    the candidate aims of 2.4 (a grid-cell centre or a particle cloud's centre inside the FOR,
+    models/README.md): such a plan is scored, but "optimal" is only claimed over candidates.
+    """
+
     objective: float
     reward: float
     flight_time_s: float
     agent_reward: tuple[float, ...]
+    off_candidate: tuple[tuple[int, int], ...] = ()
 
 
-def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
-    """Every constraint the plan violates, as readable strings (empty: feasible)."""
-    errs: list[str] = []
+def check_plan(problem: HorizonProblem, plan: Plan) -> list[Violation]:
+    """Every constraint the plan violates (empty: feasible); each reads "FIELD REASON"."""
+    errs: list[Violation] = []
     if len(plan.agents) != problem.n_agents:
-        return [f"plan has {len(plan.agents)} agents, problem has {problem.n_agents}"]
+        return [
+            Violation(
+                "agents", f"plan has {len(plan.agents)} agents, problem has {problem.n_agents}"
+            )
+        ]
     s = problem.sensor
     width, height = problem.grid.width, problem.grid.height
     for a, ap in enumerate(plan.agents):
         try:
             route = problem.route_for(a, ap.path)
         except KeyError:
-            errs.append(f"agents[{a}].path {list(ap.path)} is not a candidate path")
+            errs.append(Violation(f"agents[{a}].path", f"{list(ap.path)} is not a candidate path"))
             continue
         if len(ap.aims) != len(route.epochs):
             errs.append(
-                f"agents[{a}].aims has {len(ap.aims)} entries, route has {len(route.epochs)} epochs"
+                Violation(
+                    f"agents[{a}].aims",
+                    f"has {len(ap.aims)} entries, route has {len(route.epochs)} epochs",
+                )
             )
             continue
         last = problem.agents[a].last_aim
@@ -61,11 +95,12 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[str]:
                 continue
             e = int(route.epochs[k])
             if not s.in_for(route.uav[k], q):
-                errs.append(f"agents[{a}].aims[{k}] lies outside the FOR at epoch {e}")
+                why = f"lies outside the FOR at epoch {e}"
+                errs.append(Violation(f"agents[{a}].aims[{k}]", why))
             if not (-TOL <= q[0] <= width + TOL and -TOL <= q[1] <= height + TOL):
-                errs.append(f"agents[{a}].aims[{k}] lies outside the region")
+                errs.append(Violation(f"agents[{a}].aims[{k}]", "lies outside the region"))
             if not s.slew_ok(q, last, e - last_e):
-                errs.append(f"agents[{a}].aims[{k}] breaks the slew limit")
+                errs.append(Violation(f"agents[{a}].aims[{k}]", "breaks the slew limit"))
             last, last_e = q, e
     return errs
 
@@ -85,7 +120,8 @@ def plan_looks(problem: HorizonProblem, plan: Plan) -> list[Looks]:
 def log_nondetect(problem: HorizonProblem, looks: Looks) -> Array:
     """sum over looks covering element i of log(1 - P_D): cells first, then particles (eq 12)."""
     if len(looks) and len(problem.part_w) and int(looks.epochs.max()) >= problem.n_epochs:
-        raise PlanError(f"epoch {int(looks.epochs.max())} has no predicted particle positions")
+        e = int(looks.epochs.max())
+        raise PlanError([Violation("particles.position", f"epoch {e} has no predicted positions")])
     return problem.log_nondetect(looks)
 
 
@@ -98,9 +134,7 @@ def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
     """Team value of ``plan``: eq (16) summed over agents; raises PlanError if infeasible."""
     errs = check_plan(problem, plan)
     if errs:
-        raise PlanError(
-            "; ".join(errs[:3]) + (f" (+{len(errs) - 3} more)" if len(errs) > 3 else "")
-        )
+        raise PlanError(errs)
     w = problem.weights
     acc = np.zeros_like(w)
     rewards = []
@@ -112,4 +146,30 @@ def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
         before = total
     time = sum(problem.flight_time(a, ap.path) for a, ap in enumerate(plan.agents))
     obj = before if problem.objective == "reward" else before / max(time, 1e-9)
-    return Evaluation(obj, before, time, tuple(rewards))
+    return Evaluation(obj, before, time, tuple(rewards), off_candidate(problem, plan))
+
+
+def off_candidate(problem: HorizonProblem, plan: Plan) -> tuple[tuple[int, int], ...]:
+    """(agent, index) of every aim that is neither a grid-cell centre nor a cloud centre (2.4).
+
+    Both kinds are candidates wherever they lie inside the FOR (the FOR test is check_plan's);
+    an aim matches when it lies within the geometric tolerance of one.
+    """
+    g = problem.grid
+    clouds = problem.cloud_centres
+    out = []
+    for a, ap in enumerate(plan.agents):
+        route = problem.route_for(a, ap.path)
+        for k, q in enumerate(ap.aims):
+            if q is None:
+                continue
+            ix = min(max(int(np.floor(q[0] / g.dx)), 0), g.nx - 1)
+            iy = min(max(int(np.floor(q[1] / g.dy)), 0), g.ny - 1)
+            cell = np.array([(ix + 0.5) * g.dx, (iy + 0.5) * g.dy])
+            if np.hypot(*(cell - q)) <= TOL:
+                continue
+            cc = clouds[int(route.epochs[k])] if len(clouds) else np.zeros((0, 2))
+            if len(cc) and float(np.min(np.hypot(*(cc - np.asarray(q)).T))) <= TOL:
+                continue
+            out.append((a, k))
+    return tuple(out)

@@ -191,20 +191,6 @@ def _particle_pairs(
     return i, pr.n_cells + live[j % len(live)]
 
 
-def cloud_centres(pr: HorizonProblem) -> Array:
-    """(n_epochs, n_tracks, 2) weighted centre of mass of each particle cloud per epoch."""
-    if len(pr.part_w) == 0 or pr.part_w.sum() <= 0:
-        return np.zeros((pr.n_epochs, 0, 2))
-    tracks = np.unique(pr.part_track)
-    out = np.zeros((pr.n_epochs, len(tracks), 2))
-    for j, t in enumerate(tracks):
-        m = pr.part_track == t
-        wt = pr.part_w[m]
-        if wt.sum() > 0:
-            out[:, j] = np.einsum("epk,p->ek", pr.part_pos[:, m], wt) / wt.sum()
-    return out
-
-
 def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None) -> LookTable:
     """Enumerate slots and candidate tasks, and compute their coverage.
 
@@ -238,7 +224,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     si, ci = pr.grid.cells_within(slot_uav, s.r_for)
     cand_s = [si]
     cand_aim = [pr.cell_centres[ci]]
-    cc = _cached(pr, "clouds", lambda: cloud_centres(pr))
+    cc = pr.cloud_centres
     if cc.shape[1]:
         cen = cc[slot_epoch]  # (S, T, 2)
         ok = s.in_for(slot_uav[:, None, :], cen)

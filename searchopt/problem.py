@@ -98,6 +98,23 @@ class HorizonProblem:
     def cell_centres(self) -> Array:
         return self.grid.centres()
 
+    @cached_property
+    def cloud_centres(self) -> Array:
+        """(n_epochs, n_tracks, 2) weighted centre of mass of each particle cloud per epoch.
+
+        With the cell centres these are the candidate aims of 2.4 (models/README.md).
+        """
+        if len(self.part_w) == 0 or self.part_w.sum() <= 0:
+            return np.zeros((self.n_epochs, 0, 2))
+        tracks = np.unique(self.part_track)
+        out = np.zeros((self.n_epochs, len(tracks), 2))
+        for j, t in enumerate(tracks):
+            m = self.part_track == t
+            wt = self.part_w[m]
+            if wt.sum() > 0:
+                out[:, j] = np.einsum("epk,p->ek", self.part_pos[:, m], wt) / wt.sum()
+        return out
+
     @property
     def fixed_looks(self) -> Looks:
         """The earlier agents' fixed sensor tasks S_0 (eq 15) as one record."""
