@@ -88,20 +88,26 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[Violation]:
                 )
             )
             continue
+        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
+        if len(k) == 0:
+            continue
+        q = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
+        e = route.epochs[k]
+        bad_for = ~s.in_for(route.uav[k], q)
+        bad_region = ~np.all((q >= -TOL) & (q <= np.array([width, height]) + TOL), axis=1)
+        # each look against the one before it (the agent's last aim before the first)
         last = problem.agents[a].last_aim
-        last_e = -1
-        for k, q in enumerate(ap.aims):
-            if q is None:
-                continue
-            e = int(route.epochs[k])
-            if not s.in_for(route.uav[k], q):
-                why = f"lies outside the FOR at epoch {e}"
-                errs.append(Violation(f"agents[{a}].aims[{k}]", why))
-            if not (-TOL <= q[0] <= width + TOL and -TOL <= q[1] <= height + TOL):
-                errs.append(Violation(f"agents[{a}].aims[{k}]", "lies outside the region"))
-            if not s.slew_ok(q, last, e - last_e):
-                errs.append(Violation(f"agents[{a}].aims[{k}]", "breaks the slew limit"))
-            last, last_e = q, e
+        prev = np.vstack([q[:1] if last is None else np.asarray(last, float)[None], q[:-1]])
+        gap = e - np.concatenate([[-1], e[:-1]])
+        bad_slew = ~s.slew_ok(q, prev, gap)
+        for i in np.flatnonzero(bad_for | bad_region | bad_slew):
+            where = f"agents[{a}].aims[{int(k[i])}]"
+            if bad_for[i]:
+                errs.append(Violation(where, f"lies outside the FOR at epoch {e[i]}"))
+            if bad_region[i]:
+                errs.append(Violation(where, "lies outside the region"))
+            if bad_slew[i]:
+                errs.append(Violation(where, "breaks the slew limit"))
     return errs
 
 

@@ -71,9 +71,19 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
     """[node] -> elements inside FOR(P) of agent a's stretch of route at that node (eq 17).
 
     FOR(P) is the union of the FOR discs over every point of the flown curve (2.5), evaluated,
-    as the paper says, on the current positions x(k) (epoch 0). Segments are cut into pieces no
-    longer than r_for, so a disc of radius 1.5 r_for about a piece's midpoint holds every point
-    within r_for of the piece; those candidates are then tested with the exact segment distance.
+    as the paper says, on the current positions x(k) (epoch 0). Computed for every node of every
+    agent in one join (:func:`_for_join`) and kept with the problem.
+    """
+    per_agent: tuple[tuple[Array, ...], ...] = _cached(pr, "for-nodes", lambda: _for_join(pr))
+    return per_agent[a]
+
+
+def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
+    """FOR(P) elements of all route-tree nodes of all agents: one index query, one sort.
+
+    Segments are cut into pieces no longer than r_for, so a disc of radius 1.5 r_for about a
+    piece's midpoint holds every point within r_for of the piece; those candidates are then
+    tested with the exact segment distance.
     """
     r = pr.sensor.r_for
     pts = pr.cell_centres
@@ -81,39 +91,38 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
     if len(live) and pr.n_epochs:
         pts = np.concatenate([pts, pr.part_pos[0, live]])
     elem = np.concatenate([np.arange(pr.n_cells), pr.n_cells + live])
-    start = [np.asarray(pr.agents[a].position, float)]
-    start += [pr.graph.positions[v] for v in pr.agents[a].committed]
-    seg_a, seg_b, seg_node = [], [], []
-    for n, node in enumerate(pr.nodes(a)):
-        if node.parent < 0:
-            poly = np.asarray(start)
-        else:
-            prev = node.prefix[-2] if len(node.prefix) > 1 else pr.agents[a].committed[-1]
-            poly = pr.graph.positions[[prev, node.prefix[-1]]]
-        if len(poly) == 1:
-            poly = np.vstack([poly, poly])
-        for p, q in zip(poly[:-1], poly[1:], strict=True):
-            k = max(1, int(np.ceil(np.linalg.norm(q - p) / r)))
-            f = np.arange(k + 1) / k
-            cut = p + f[:, None] * (q - p)
-            seg_a.append(cut[:-1])
-            seg_b.append(cut[1:])
-            seg_node.append(np.full(k, n))
-    sa, sb, sn = np.concatenate(seg_a), np.concatenate(seg_b), np.concatenate(seg_node)
+    ends, first = [], [0]  # segment end points per node; global id of each agent's node 0
+    for a in range(pr.n_agents):
+        ag = pr.agents[a]
+        root = [np.asarray(ag.position, float)] + [pr.graph.positions[v] for v in ag.committed]
+        for p, q in zip(root[:-1], root[1:], strict=True):
+            ends.append((p, q, first[-1]))
+        for n, node in enumerate(pr.nodes(a)[1:], start=1):
+            prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
+            ends.append(
+                (pr.graph.positions[prev], pr.graph.positions[node.prefix[-1]], first[-1] + n)
+            )
+        first.append(first[-1] + len(pr.nodes(a)))
+    p0 = np.array([e[0] for e in ends], float)
+    q0 = np.array([e[1] for e in ends], float)
+    k = np.maximum(1, np.ceil(np.linalg.norm(q0 - p0, axis=1) / r).astype(int))
+    seg = np.repeat(np.arange(len(ends)), k)
+    m = np.arange(len(seg)) - np.repeat(np.cumsum(k) - k, k)  # piece index within its segment
+    dv = (q0 - p0)[seg]
+    sa = p0[seg] + (m / k[seg])[:, None] * dv
+    sb = p0[seg] + ((m + 1) / k[seg])[:, None] * dv
+    sn = np.array([e[2] for e in ends], int)[seg]
     box = np.array([pr.grid.width, pr.grid.height])
-    idx: BinIndex = _cached(
-        pr,
-        "for-elements",
-        lambda: BinIndex(pts, np.zeros(len(pts), int), 1.5 * r, np.zeros(2), box),
-    )
+    idx = BinIndex(pts, np.zeros(len(pts), int), 1.5 * r, np.zeros(2), box)
     qi, pj = idx.query((sa + sb) / 2, np.zeros(len(sa), int))
     d = sb[qi] - sa[qi]
     t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
     near = within(((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1), r)
     n_el = pr.n_cells + len(pr.part_w)
     pair = np.unique(sn[qi[near]] * n_el + elem[pj[near]])  # sorted by node, then element
-    bounds = np.searchsorted(pair, np.arange(len(pr.nodes(a)) + 1) * n_el)
-    return tuple(pair[bounds[n] : bounds[n + 1]] % n_el for n in range(len(pr.nodes(a))))
+    bounds = np.searchsorted(pair, np.arange(first[-1] + 1) * n_el)
+    nodes = [pair[bounds[g] : bounds[g + 1]] % n_el for g in range(first[-1])]
+    return tuple(tuple(nodes[first[a] : first[a + 1]]) for a in range(pr.n_agents))
 
 
 class BinIndex:
@@ -127,7 +136,7 @@ class BinIndex:
     """
 
     def __init__(self, p: Array, pg: Array, radius: float, lo: Array, hi: Array) -> None:
-        self.p, self.r = p, radius
+        self.n, self.r = len(p), radius
         self.side = max(radius, 1e-9) + 2 * TOL
         self.origin = lo - 2 * self.side
         self.nb = (np.ceil((hi - self.origin) / self.side) + 3).astype(np.int64)
@@ -135,29 +144,27 @@ class BinIndex:
         key = (pg.astype(np.int64) * self.nb[1] + pb[:, 1]) * self.nb[0] + pb[:, 0]
         self.order = np.argsort(key)
         self.skey = key[self.order]
+        # coordinates in key order: the candidate pairs of one query are runs of this array
+        self.sx, self.sy = p[self.order, 0].copy(), p[self.order, 1].copy()
 
     def query(self, q: Array, qg: Array) -> tuple[Array, Array]:
-        if len(q) == 0 or len(self.p) == 0:
+        if len(q) == 0 or self.n == 0:
             return np.zeros(0, int), np.zeros(0, int)
         qb = np.clip(((q - self.origin) / self.side).astype(np.int64), 1, self.nb - 2)
         base = (qg.astype(np.int64) * self.nb[1] + qb[:, 1]) * self.nb[0] + qb[:, 0]
-        rows, cols = [], []
-        for dy in (-1, 0, 1):
-            # the three bins dx = -1, 0, 1 of a bin row are consecutive keys: one range each
-            k = base + dy * self.nb[0]
-            lo = np.searchsorted(self.skey, k - 1, "left")
-            cnt = np.searchsorted(self.skey, k + 1, "right") - lo
-            tot = int(cnt.sum())
-            if tot == 0:
-                continue
-            off = np.repeat(lo - np.concatenate([[0], np.cumsum(cnt)[:-1]]), cnt)
-            rows.append(np.repeat(np.arange(len(q)), cnt))
-            cols.append(self.order[np.arange(tot) + off])
-        if not rows:
+        # per bin row dy = -1, 0, 1 the three bins dx = -1, 0, 1 are consecutive keys: one range
+        k = (base[None, :] + np.array([-1, 0, 1])[:, None] * self.nb[0]).ravel()
+        lo = np.searchsorted(self.skey, k - 1, "left")
+        cnt = np.searchsorted(self.skey, k + 1, "right") - lo
+        tot = int(cnt.sum())
+        if tot == 0:
             return np.zeros(0, int), np.zeros(0, int)
-        i, j = np.concatenate(rows), np.concatenate(cols)
-        keep = within(((self.p[j] - q[i]) ** 2).sum(1), self.r)
-        return i[keep], j[keep]
+        pos = np.arange(tot) + np.repeat(lo - (np.cumsum(cnt) - cnt), cnt)
+        i = np.repeat(np.tile(np.arange(len(q)), 3), cnt)
+        qx, qy = np.ascontiguousarray(q[:, 0]), np.ascontiguousarray(q[:, 1])
+        dx, dy = self.sx[pos] - qx[i], self.sy[pos] - qy[i]
+        keep = within(dx * dx + dy * dy, self.r)
+        return i[keep], self.order[pos[keep]]
 
 
 _INDEX: weakref.WeakKeyDictionary[HorizonProblem, dict[str, Any]] = weakref.WeakKeyDictionary()
@@ -175,20 +182,37 @@ def _particle_pairs(
     pr: HorizonProblem, epochs: Array, points: Array, radius: float
 ) -> tuple[Array, Array]:
     """Pairs (point index, particle element id): the particle lies within ``radius`` of the
-    point at the point's epoch (the particles' predicted positions, one fixed draw)."""
+    point at the point's epoch (the particles' predicted positions, one fixed draw).
+
+    Particles move little over a horizon, so they are indexed once, by the centre of the box
+    their predicted track spans, with the radius grown by the largest half-diagonal of those
+    boxes; the pairs found are then tested exactly at each point's epoch. Fast movers (a track
+    box wider than the radius) are indexed per epoch instead.
+    """
     live = np.flatnonzero(pr.part_w > 0)
     if len(live) == 0 or len(points) == 0:
         return np.zeros(0, int), np.zeros(0, int)
+    box = np.array([pr.grid.width, pr.grid.height])
 
-    def make() -> BinIndex:
-        pos = pr.part_pos[:, live].reshape(-1, 2)
+    def make() -> tuple[BinIndex, bool]:
+        lo, hi = pr.part_pos.min(0)[live], pr.part_pos.max(0)[live]  # (reduce the C-order array)
+        reach = float(np.sqrt((((hi - lo) / 2) ** 2).sum(1).max()))
+        if reach <= radius:
+            grown = radius + reach + 2 * TOL
+            return BinIndex((lo + hi) / 2, np.zeros(len(live), int), grown, np.zeros(2), box), True
+        pos = np.ascontiguousarray(pr.part_pos[:, live]).reshape(-1, 2)
         grp = np.repeat(np.arange(pr.n_epochs), len(live))
-        box = np.array([pr.grid.width, pr.grid.height])
-        return BinIndex(pos, grp, radius, np.zeros(2), box)
+        return BinIndex(pos, grp, radius, np.zeros(2), box), False
 
-    idx: BinIndex = _cached(pr, f"particles-{radius}", make)
-    i, j = idx.query(points, epochs)
-    return i, pr.n_cells + live[j % len(live)]
+    idx, by_track = _cached(pr, f"particles-{radius}", make)
+    if not by_track:
+        i, j = idx.query(points, epochs)
+        return i, pr.n_cells + live[j % len(live)]
+    i, j = idx.query(points, np.zeros(len(points), int))
+    at = pr.part_pos[epochs[i], live[j]]
+    dx, dy = at[:, 0] - points[:, 0][i], at[:, 1] - points[:, 1][i]
+    keep = within(dx * dx + dy * dy, radius)
+    return i[keep], pr.n_cells + live[j[keep]]
 
 
 def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None) -> LookTable:
@@ -247,7 +271,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     remap[order] = np.arange(len(order))
     m = remap[rows_a] >= 0
     r_new, c_new = remap[rows_a[m]], cols_a[m]
-    o2 = np.lexsort((c_new, r_new))
+    o2 = np.argsort(r_new * len(w) + c_new)  # by task, then element (the pairs are distinct)
     r_new, c_new = r_new[o2], c_new[o2]
     cov_ptr = np.concatenate([[0], np.cumsum(np.bincount(r_new, minlength=len(order)))])
     slot_ptr = np.concatenate([[0], np.cumsum(np.bincount(cs[order], minlength=len(se)))])

@@ -38,8 +38,9 @@ def covers(aims: ArrayLike, points: ArrayLike, radius: float) -> Array:
     """
     q = np.asarray(aims, float).reshape(-1, 2)
     p = np.asarray(points, float)
-    d2 = ((p[None] if p.ndim == 2 else p) - q[:, None, :]) ** 2
-    return within(d2.sum(-1), radius)
+    p = p[None] if p.ndim == 2 else p
+    dx, dy = p[..., 0] - q[:, 0, None], p[..., 1] - q[:, 1, None]
+    return within(dx * dx + dy * dy, radius)
 
 
 def log_miss(p_d: ArrayLike) -> Array:
@@ -149,5 +150,5 @@ def log_nondetect(
         if int(looks.epochs.max()) >= part_pos.shape[0]:
             raise ValueError(f"epoch {int(looks.epochs.max())} has no predicted particle positions")
         inside = covers(looks.aims, part_pos[looks.epochs], r_fov)
-        out[grid.n :] = np.where(inside, lg[:, None], 0.0).sum(0)
+        out[grid.n :] = (inside * lg[:, None]).sum(0)
     return out
