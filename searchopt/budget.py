@@ -38,6 +38,13 @@ def gap_closed(
 class Budget:
     """One solver configuration shared by every backend.
 
+    Examples
+    --------
+    >>> from searchopt.budget import Budget
+    >>> b = Budget(time_limit=10, threads=2)
+    >>> b.closed(objective=0.5 - 1e-7, bound=0.5), b.closed(objective=0.49, bound=0.5)
+    (True, False)
+
     ``threads`` None is each backend's own choice (HiGHS 1 thread; CP-SAT an 8-worker
     portfolio). ``options`` are passed to the backend as they are (HiGHS or CP-SAT parameter
     names).

@@ -188,7 +188,32 @@ def validation_error(file: str | Path, exc: ValidationError) -> InputError:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario TOML file; raise :class:`InputError` on any problem."""
+    """Read and validate a scenario TOML file.
+
+    Parameters
+    ----------
+    path : str or Path
+        A scenario file (``searchopt.scenario_path("paper")`` for the shipped ones).
+
+    Returns
+    -------
+    Scenario
+        Frozen and validated; ``with_overrides`` gives a changed copy, validated again.
+
+    Raises
+    ------
+    InputError
+        On any problem, with ``file``, ``field`` and ``reason`` (one line).
+
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> sc = so.load_scenario(so.scenario_path("paper"))
+    >>> sc.uav.agents, sc.region.width_km, sc.sensor.fov_diameter_km
+    (4, 75.0, 1.5)
+    >>> sc.with_overrides(uav={"agents": 2}).uav.agents
+    2
+    """
     p = Path(path)
     try:
         raw = tomllib.loads(p.read_text(encoding="utf-8"))

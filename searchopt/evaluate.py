@@ -137,7 +137,30 @@ def element_weights(problem: HorizonProblem) -> Array:
 
 
 def evaluate(problem: HorizonProblem, plan: Plan) -> Evaluation:
-    """Team value of ``plan``: eq (16) summed over agents; raises PlanError if infeasible."""
+    """Team value of ``plan``: eq (16) summed over agents; raises PlanError if infeasible.
+
+    Parameters
+    ----------
+    problem : HorizonProblem
+    plan : Plan
+        From any planner, heuristic or exact, or from a file.
+
+    Returns
+    -------
+    Evaluation
+        ``objective`` ("reward": the expected detected mass; "rate": that over the agents' total
+        planned flight time), ``reward``, ``flight_time_s``, ``agent_reward`` (eq 16 per agent in
+        order) and ``off_candidate``.
+
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> p = so.HorizonProblem.load(so.instance_path("tiny-1a-h1-reward"))
+    >>> idle = so.Plan(tuple(so.AgentPlan(r.path, (None,) * len(r.epochs))
+    ...                      for r in (p.routes(a)[0] for a in range(p.n_agents))))
+    >>> so.evaluate(p, idle).objective
+    0.0
+    """
     errs = check_plan(problem, plan)
     if errs:
         raise PlanError(errs)

@@ -21,6 +21,16 @@ class AgentPlan:
 
 @dataclass(frozen=True)
 class Plan:
+    """Per agent a path P and its sensor schedule S(P), one aim (or None) per route epoch.
+
+    Examples
+    --------
+    >>> from searchopt.plan import AgentPlan, Plan
+    >>> plan = Plan((AgentPlan((3, 4), ((1.0, 2.0), None)),))
+    >>> Plan.from_dict(plan.to_dict()) == plan
+    True
+    """
+
     agents: tuple[AgentPlan, ...]
 
     def to_dict(self) -> dict[str, Any]:

@@ -32,6 +32,21 @@ FORMAT_VERSION = 1
 
 @dataclass(frozen=True, eq=False)
 class HorizonProblem:
+    """One planning instant, frozen: what every planner reads (DESIGN.md, "The data flow").
+
+    Agents and their committed waypoints, the candidate graph G_k, the belief elements (cell
+    weights; particles with positions predicted per epoch), the fixed looks S_0 (eq 15), sensor
+    and horizon. Route trees are derived (:mod:`searchopt.routes`). JSON: :meth:`save`,
+    :meth:`load` (format documented in models/README.md).
+
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> p = so.HorizonProblem.load(so.instance_path("tiny-2a-h1-rate"))
+    >>> p.n_agents, p.horizon, p.objective, len(p.routes(0)) > 0
+    (2, 1, 'rate', True)
+    """
+
     grid: GridSpec
     sensor: SensorModel
     speed: float

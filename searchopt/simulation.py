@@ -346,6 +346,14 @@ def simulate(
 ) -> SimulationResult:
     """Run one receding-horizon mission (3.1) and return its :class:`SimulationResult`.
 
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> sc = so.load_scenario(so.scenario_path("small"))
+    >>> a, b = so.simulate(sc, "decoupled", seed=4), so.simulate(sc, "decoupled", seed=4)
+    >>> a.reward == b.reward and a.metrics()["agents"] == sc.uav.agents  # same seed, same run
+    True
+
     ``planner``, ``agents`` and ``seed`` default to the scenario's; ``snapshot_at`` (s) is the
     instant of the Figure-3 frame (default: the end of the run).
     """

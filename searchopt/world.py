@@ -89,7 +89,17 @@ def base_graph(sc: Scenario, kind: GraphKind) -> Graph:
 
 @dataclass
 class World:
-    """Everything the receding-horizon loop of 3.1 reads and changes."""
+    """Everything the receding-horizon loop of 3.1 reads and changes.
+
+    Build one with :meth:`from_scenario`; the simulator mutates it, :func:`snapshot` reads it.
+
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> w = so.World.from_scenario(so.load_scenario(so.scenario_path("paper")), agents=2)
+    >>> len(w.agents), w.t, w.belief.grid.nx, round(w.belief.total, 12)
+    (2, 0.0, 70, 1.0)
+    """
 
     scenario: Scenario
     seed: int
@@ -191,6 +201,14 @@ def snapshot(
     meta: dict[str, object] | None = None,
 ) -> HorizonProblem:
     """The HorizonProblem of the agents ``planning`` (default: all) at the world's instant.
+
+    Examples
+    --------
+    >>> import searchopt as so
+    >>> w = so.World.from_scenario(so.load_scenario(so.scenario_path("small")), seed=2)
+    >>> p = so.snapshot(w, planning=[1])
+    >>> p.n_agents, p.meta["agents"], p.n_epochs >= p.required_epochs
+    (1, [1], True)
 
     With ``fixed`` the other agents' remaining looks are fixed tasks (eq 15). Particles are
     predicted over the horizon by one draw from ``rng``; by default a copy of the world's plan
