@@ -498,6 +498,10 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("solvers", help="list the registered planners and solvers")
     p.add_argument("--json", action="store_true", help="print the table as one JSON object")
     p.set_defaults(func=cmd_solvers)
+
+    from .experiments.commands import register as register_experiments
+
+    register_experiments(sub)  # experiment | export | report
     return ap
 
 
