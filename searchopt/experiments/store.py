@@ -41,8 +41,14 @@ class Store:
     def __init__(self, path: Path, con: sqlite3.Connection) -> None:
         self.path, self.con = path, con
         self._columns: dict[str, list[str]] = {}
-        for (name,) in con.execute("SELECT name FROM sqlite_master WHERE type='table'"):
-            self._columns[name] = [r[1] for r in con.execute(f'PRAGMA table_info("{name}")')]
+        self._refresh()
+
+    def _refresh(self) -> None:
+        """Re-read the schema (after a rolled-back transaction that may have added tables)."""
+        self._columns = {
+            name: [r[1] for r in self.con.execute(f'PRAGMA table_info("{name}")')]
+            for (name,) in self.con.execute("SELECT name FROM sqlite_master WHERE type='table'")
+        }
 
     # ---- reading ----------------------------------------------------------------------------
     def meta(self) -> dict[str, str]:
@@ -94,6 +100,27 @@ class Store:
         """Replace everything stored for ``task_id`` by this outcome, in one transaction."""
         prov = provenance or {}
         ended = time.time() if ended is None else ended
+        bad = {"meta", "tasks"} & set(rows or {})
+        if bad:
+            raise ValueError(f"result table names {sorted(bad)} are reserved")
+        try:
+            self._write(task_id, spec_hash, factors, status, rows, error, started, ended, prov)
+        except BaseException:
+            self._refresh()
+            raise
+
+    def _write(
+        self,
+        task_id: str,
+        spec_hash: str,
+        factors: dict[str, Any],
+        status: str,
+        rows: dict[str, list[dict[str, Any]]] | None,
+        error: str | None,
+        started: float | None,
+        ended: float,
+        prov: dict[str, str],
+    ) -> None:
         with transaction(self.con):
             for table in self._columns:
                 if table not in ("meta", "tasks"):
