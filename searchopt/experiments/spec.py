@@ -167,14 +167,15 @@ def _read(path: Path) -> dict[str, Any]:
 
 
 def _names_ok(path: Path, field: str, names: list[str], *, in_solve: bool) -> None:
-    from ..registry import REGISTRY
+    """Every name is a registered solver (``in_solve``) or simulation planner, and usable."""
+    from ..registry import PLANNERS, SOLVERS
 
+    table = SOLVERS if in_solve else PLANNERS
     for n in names:
-        spec = REGISTRY.get(n)
-        if spec is None or (in_solve and not spec.in_solve):
-            allowed = [k for k, s in REGISTRY.items() if s.in_solve or not in_solve]
-            raise InputError(path, field, f"unknown name {n!r}; choose from {', '.join(allowed)}")
-        if not spec.available():
+        if n not in table:
+            raise InputError(path, field, f"unknown name {n!r}; choose from {', '.join(table)}")
+        entry = SOLVERS[n] if in_solve else PLANNERS[n].entry
+        if not entry.available():
             raise InputError(path, field, f"{n!r} is not available (backend not installed)")
 
 
@@ -265,7 +266,7 @@ def _run_tasks(p: Path, base: Path, model: SpecModel) -> list[Task]:
                 if model.kind == "mission":
                     payload["trajectories"] = model.record_trajectories
                 else:
-                    payload["calls"] = list(g.calls)
+                    payload["calls"] = sorted(g.calls)
                     payload["solvers"] = list(g.solvers)
                 ident = {"format": SPEC_FORMAT, "payload": payload, "scenario_hash": sc_hash}
                 tasks.append(Task(_digest(ident)[:16], factors, payload))

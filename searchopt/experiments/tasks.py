@@ -46,22 +46,11 @@ def run_task(payload: dict[str, Any]) -> Rows:
     raise ValueError(f"unknown task kind {kind!r}")
 
 
-def pipeline() -> tuple[Any, Any]:
-    """``(simulate, planning_instances)`` from the simulator, or today's stand-ins for them."""
-    from .. import simulation
-
-    real = getattr(simulation, "simulate", None), getattr(simulation, "planning_instances", None)
-    if real[0] is not None and real[1] is not None:
-        return real
-    from . import _compat
-
-    return _compat.simulate, _compat.planning_instances
-
-
 # ---- mission -----------------------------------------------------------------------------------
 def mission_task(p: dict[str, Any]) -> Rows:
     """One receding-horizon run: its metrics, the CDP after every period, replan times, tracks."""
-    simulate, _ = pipeline()
+    from ..simulation import simulate
+
     sc = Scenario.model_validate(p["scenario"])
     res = simulate(
         sc, planner=p["planner"], agents=p["agents"], seed=p["seed"], budget=_budget(p["budget"])
@@ -115,11 +104,17 @@ def gap_task(p: dict[str, Any]) -> Rows:
     (solver ``<exact>@coupled-routes``): the exact sensor schedule on the heuristic's own routes,
     which splits the coupled gap into its schedule part and its routing part.
     """
-    _, planning_instances = pipeline()
+    from ..simulation import planning_instances
+
     sc = Scenario.model_validate(p["scenario"])
     budget = _budget(p["budget"])
     problems = planning_instances(
-        sc, calls=p["calls"], planner=p["planner"], agents=p["agents"], seed=p["seed"]
+        sc,
+        calls=p["calls"],
+        planner=p["planner"],
+        agents=p["agents"],
+        seed=p["seed"],
+        budget=budget,
     )
     rows: list[dict[str, Any]] = []
     for call, pr in zip(p["calls"], problems, strict=False):
