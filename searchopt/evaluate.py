@@ -19,7 +19,7 @@ import numpy as np
 
 from .plan import Plan
 from .problem import HorizonProblem
-from .sensor import TOL, Looks
+from .sensor import TOL, Looks, within
 
 Array = np.ndarray
 
@@ -186,19 +186,18 @@ def off_candidate(problem: HorizonProblem, plan: Plan) -> tuple[tuple[int, int],
     """
     g = problem.grid
     clouds = problem.cloud_centres
-    out = []
+    out: list[tuple[int, int]] = []
     for a, ap in enumerate(plan.agents):
-        route = problem.route_for(a, ap.path)
-        for k, q in enumerate(ap.aims):
-            if q is None:
-                continue
-            ix = min(max(int(np.floor(q[0] / g.dx)), 0), g.nx - 1)
-            iy = min(max(int(np.floor(q[1] / g.dy)), 0), g.ny - 1)
-            cell = np.array([(ix + 0.5) * g.dx, (iy + 0.5) * g.dy])
-            if np.hypot(*(cell - q)) <= TOL:
-                continue
-            cc = clouds[int(route.epochs[k])] if len(clouds) else np.zeros((0, 2))
-            if len(cc) and float(np.min(np.hypot(*(cc - np.asarray(q)).T))) <= TOL:
-                continue
-            out.append((a, k))
+        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
+        if len(k) == 0:
+            continue
+        q = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
+        ix = np.clip(np.floor(q[:, 0] / g.dx).astype(int), 0, g.nx - 1)
+        iy = np.clip(np.floor(q[:, 1] / g.dy).astype(int), 0, g.ny - 1)
+        cell = np.column_stack([(ix + 0.5) * g.dx, (iy + 0.5) * g.dy])
+        ok = within(((cell - q) ** 2).sum(1), 0.0)
+        if clouds.shape[1]:
+            cc = clouds[problem.route_for(a, ap.path).epochs[k]]  # (L, T, 2)
+            ok |= within(((cc - q[:, None, :]) ** 2).sum(2), 0.0).any(1)
+        out.extend((a, int(j)) for j in k[~ok])
     return tuple(out)

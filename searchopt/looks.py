@@ -79,50 +79,98 @@ def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
 
 
 def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
-    """FOR(P) elements of all route-tree nodes of all agents: one index query, one sort.
+    """FOR(P) elements of all route-tree nodes of all agents in one join.
 
-    Segments are cut into pieces no longer than r_for, so a disc of radius 1.5 r_for about a
-    piece's midpoint holds every point within r_for of the piece; those candidates are then
-    tested with the exact segment distance.
+    Every node's segment is cut into pieces no longer than r_for; a piece's candidates are the
+    cells in the window of its bounding box grown by r_for and the particles inside that box,
+    tested with the exact point-to-piece distance. A segment shared by several nodes or agents
+    (agents leaving one base) is tested once.
     """
     r = pr.sensor.r_for
-    pts = pr.cell_centres
-    live = np.flatnonzero(pr.part_w > 0)
-    if len(live) and pr.n_epochs:
-        pts = np.concatenate([pts, pr.part_pos[0, live]])
-    elem = np.concatenate([np.arange(pr.n_cells), pr.n_cells + live])
     ends, first = [], [0]  # segment end points per node; global id of each agent's node 0
     for a in range(pr.n_agents):
         ag = pr.agents[a]
         root = [np.asarray(ag.position, float)] + [pr.graph.positions[v] for v in ag.committed]
         for p, q in zip(root[:-1], root[1:], strict=True):
-            ends.append((p, q, first[-1]))
+            ends.append((*p, *q, first[-1]))
         for n, node in enumerate(pr.nodes(a)[1:], start=1):
             prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
-            ends.append(
-                (pr.graph.positions[prev], pr.graph.positions[node.prefix[-1]], first[-1] + n)
-            )
+            p, q = pr.graph.positions[prev], pr.graph.positions[node.prefix[-1]]
+            ends.append((*p, *q, first[-1] + n))
         first.append(first[-1] + len(pr.nodes(a)))
-    p0 = np.array([e[0] for e in ends], float)
-    q0 = np.array([e[1] for e in ends], float)
+    table = np.array(ends, float)
+    uniq, seg_of = np.unique(table[:, :4], axis=0, return_inverse=True)
+    p0, q0 = uniq[:, :2], uniq[:, 2:]
     k = np.maximum(1, np.ceil(np.linalg.norm(q0 - p0, axis=1) / r).astype(int))
-    seg = np.repeat(np.arange(len(ends)), k)
+    seg = np.repeat(np.arange(len(uniq)), k)
     m = np.arange(len(seg)) - np.repeat(np.cumsum(k) - k, k)  # piece index within its segment
     dv = (q0 - p0)[seg]
     sa = p0[seg] + (m / k[seg])[:, None] * dv
     sb = p0[seg] + ((m + 1) / k[seg])[:, None] * dv
-    sn = np.array([e[2] for e in ends], int)[seg]
-    box = np.array([pr.grid.width, pr.grid.height])
-    idx = BinIndex(pts, np.zeros(len(pts), int), 1.5 * r, np.zeros(2), box)
-    qi, pj = idx.query((sa + sb) / 2, np.zeros(len(sa), int))
-    d = sb[qi] - sa[qi]
-    t = np.clip(((pts[pj] - sa[qi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
-    near = within(((pts[pj] - sa[qi] - t[:, None] * d) ** 2).sum(1), r)
+    lo, hi = np.minimum(sa, sb) - r - TOL, np.maximum(sa, sb) + r + TOL
+    pi, el, pts = _box_cells(pr, lo, hi)
+    live = np.flatnonzero(pr.part_w > 0)
+    if len(live) and pr.n_epochs:
+        x0 = pr.part_pos[0, live]
+        pp, jj = _box_points(pr, x0, lo, hi)
+        pi = np.concatenate([pi, pp])
+        el = np.concatenate([el, pr.n_cells + live[jj]])
+        pts = np.concatenate([pts, x0[jj]])
+    d = sb[pi] - sa[pi]
+    t = np.clip(((pts - sa[pi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
+    near = within(((pts - sa[pi] - t[:, None] * d) ** 2).sum(1), r)
     n_el = pr.n_cells + len(pr.part_w)
-    pair = np.unique(sn[qi[near]] * n_el + elem[pj[near]])  # sorted by node, then element
-    bounds = np.searchsorted(pair, np.arange(first[-1] + 1) * n_el)
-    nodes = [pair[bounds[g] : bounds[g + 1]] % n_el for g in range(first[-1])]
+    # unique (segment, element) pairs, then out to every node that flies the segment
+    sp = np.unique(seg[pi[near]] * n_el + el[near])
+    s_of, e_of = sp // n_el, sp % n_el
+    bounds = np.searchsorted(s_of, np.arange(len(uniq) + 1))
+    owner = table[:, 4].astype(int)
+    out: list[list[Array]] = [[] for _ in range(first[-1])]
+    for i, u in enumerate(seg_of.ravel()):
+        out[owner[i]].append(e_of[bounds[u] : bounds[u + 1]])
+    nodes = [np.unique(np.concatenate(x)) if len(x) > 1 else x[0] for x in out]
     return tuple(tuple(nodes[first[a] : first[a + 1]]) for a in range(pr.n_agents))
+
+
+def _box_points(pr: HorizonProblem, x: Array, lo: Array, hi: Array) -> tuple[Array, Array]:
+    """(box index, point index) of the points x that lie in the grid cells meeting each box.
+
+    The points are bucketed by grid cell (a counting sort); a box reads the buckets of the
+    window of cells it overlaps, a superset of the points inside it.
+    """
+    g = pr.grid
+    ix = np.clip((x[:, 0] / g.dx).astype(int), 0, g.nx - 1)
+    iy = np.clip((x[:, 1] / g.dy).astype(int), 0, g.ny - 1)
+    order = np.argsort(iy * g.nx + ix, kind="stable")
+    ptr = np.concatenate([[0], np.cumsum(np.bincount(iy * g.nx + ix, minlength=g.n))])
+    bx0 = np.clip(np.floor(lo[:, 0] / g.dx), 0, g.nx - 1).astype(int)
+    by0 = np.clip(np.floor(lo[:, 1] / g.dy), 0, g.ny - 1).astype(int)
+    bx1 = np.clip(np.floor(hi[:, 0] / g.dx), 0, g.nx - 1).astype(int)
+    by1 = np.clip(np.floor(hi[:, 1] / g.dy), 0, g.ny - 1).astype(int)
+    # one run of consecutive cells per (box, cell row): rows by0..by1, columns bx0..bx1
+    rows = by1 - by0 + 1
+    b = np.repeat(np.arange(len(lo)), rows)
+    row = by0[b] + np.arange(len(b)) - np.repeat(np.cumsum(rows) - rows, rows)
+    start, stop = ptr[row * g.nx + bx0[b]], ptr[row * g.nx + bx1[b] + 1]
+    cnt = stop - start
+    pos = np.arange(int(cnt.sum())) + np.repeat(start - (np.cumsum(cnt) - cnt), cnt)
+    return np.repeat(b, cnt), order[pos]
+
+
+def _box_cells(pr: HorizonProblem, lo: Array, hi: Array) -> tuple[Array, Array, Array]:
+    """(box index, cell index, cell centre) of every cell centre inside each box [lo, hi]."""
+    g = pr.grid
+    ix0 = np.maximum(np.ceil(lo[:, 0] / g.dx - 0.5), 0).astype(int)
+    iy0 = np.maximum(np.ceil(lo[:, 1] / g.dy - 0.5), 0).astype(int)
+    ix1 = np.minimum(np.floor(hi[:, 0] / g.dx - 0.5), g.nx - 1).astype(int)
+    iy1 = np.minimum(np.floor(hi[:, 1] / g.dy - 0.5), g.ny - 1).astype(int)
+    nx, ny = np.maximum(ix1 - ix0 + 1, 0), np.maximum(iy1 - iy0 + 1, 0)
+    cnt = nx * ny
+    b = np.repeat(np.arange(len(lo)), cnt)
+    j = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    ix, iy = ix0[b] + j % nx[b], iy0[b] + j // nx[b]
+    cell = iy * g.nx + ix
+    return b, cell, pr.cell_centres[cell]
 
 
 class BinIndex:
