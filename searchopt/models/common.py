@@ -232,10 +232,14 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
         key = cands.tobytes()
         old = sig.get(key)
         sig[key] = (cands, (old[1] if old else 0.0) + float(lt.w[el_s[i0]]))
-    kmax = _max_looks(lt, [g[0] for g in sig.values()])
+    klook = route_looks(lt, [g[0] for g in sig.values()], leaf_agent, leaf_route)
+    kmax = [
+        int(min(sum(klook[g, leaf_agent == a].max() for a in range(pr.n_agents)), len(c)))
+        for g, (c, _) in enumerate(sig.values())
+    ]
     const = pr.sensor.constant_pd
     c_x = cr[0]
-    for (cands, w), k in zip(sig.values(), kmax, strict=True):
+    for gi, ((cands, w), k) in enumerate(zip(sig.values(), kmax, strict=True)):
         if w <= 0:
             continue
         if k <= 1:
@@ -243,6 +247,20 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
             groups.append((cands, w, -1, k))
             continue
         groups.append((cands, w, nxt, k))
+        # J9: the first look at g needs a route that can see g (routes of no agent see g on
+        # all of its routes, else the row is implied by u, t <= their upper bounds)
+        sees = klook[gi] > 0
+        if not any(sees[leaf_agent == a].all() for a in range(pr.n_agents)):
+            lv = z0 + np.flatnonzero(sees)
+            scale = 1.0 if const else w
+            rows.append(
+                (
+                    np.concatenate([[nxt], lv]),
+                    np.concatenate([one, np.full(len(lv), -scale)]),
+                    -math.inf,
+                    0.0,
+                )
+            )
         if const:
             p = pr.sensor.p_detect
             ev_kind.append(np.full(k, U))
@@ -307,22 +325,21 @@ def build_model(problem: HorizonProblem, lt: LookTable | None = None) -> ModelDa
     )
 
 
-def _max_looks(lt: LookTable, cand_sets: list[Array]) -> list[int]:
-    """Per group: sum over agents of the most route slots that hold a covering candidate."""
-    pr = lt.problem
+def route_looks(
+    lt: LookTable, cand_sets: list[Array], leaf_agent: Array, leaf_route: Array
+) -> Array:
+    """K[g, leaf]: the route slots of that leaf (agent a, route r) that hold a candidate covering
+    group g, i.e. the most looks agent a can put on g when it flies r."""
     slot = lt.cand_slot
-    out = np.zeros(len(cand_sets), int)
     gs = [np.unique(slot[c]) for c in cand_sets]
     g_of = np.repeat(np.arange(len(gs)), [len(s) for s in gs])
     s_of = np.concatenate(gs) if gs else np.zeros(0, int)
-    for a in range(pr.n_agents):
-        best = np.zeros(len(gs), int)
-        for r in range(len(pr.routes(a))):
-            inr = np.zeros(len(lt.slot_epoch), bool)
-            inr[lt.route_slots(a, r)] = True
-            best = np.maximum(best, np.bincount(g_of[inr[s_of]], minlength=len(gs)))
-        out += best
-    return [int(min(k, len(c))) for k, c in zip(out, cand_sets, strict=True)]
+    out = np.zeros((len(gs), len(leaf_agent)), int)
+    for j, (a, r) in enumerate(zip(leaf_agent, leaf_route, strict=True)):
+        inr = np.zeros(len(lt.slot_epoch), bool)
+        inr[lt.route_slots(int(a), int(r))] = True
+        out[:, j] = np.bincount(g_of[inr[s_of]], minlength=len(gs))
+    return out
 
 
 def chain_maps(lt: LookTable, a: int) -> list[dict[int, int]]:

@@ -26,6 +26,7 @@ from ..looks import build_looks
 from ..problem import HorizonProblem
 from ..result import SolveResult
 from .common import Backend, Master, ModelData, Row, X, Z, build_model, optimise, warm_start
+from .routebb import RouteBranching
 
 Array = np.ndarray
 DEFAULT = "appsi_highs"
@@ -228,9 +229,19 @@ def solve_with(
     return optimise(md, backend, budget, name, build_s, start).with_info(backend=solver_name)
 
 
-def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
-    """Registry entry: the joint MILP with HiGHS (APPSI)."""
-    return solve_with(problem, budget)
+def solve(problem: HorizonProblem, budget: Budget, name: str = "milp") -> SolveResult:
+    """Registry entry: the joint MILP, solved by HiGHS with branching on the agents' routes
+    (:mod:`searchopt.models.routebb`; README "Route branching"). :func:`solve_with` runs the
+    same model as one Pyomo MIP with any solver."""
+    t0 = time.perf_counter()
+    lt = build_looks(problem)
+    start = warm_start(problem, lt)
+    md = build_model(problem, lt)
+    backend = RouteBranching(md, budget)
+    res = optimise(md, backend, budget, name, time.perf_counter() - t0, start)
+    res.info["backend"] = "highs-route-branching"
+    res.info.update(backend.stats)
+    return res
 
 
 def export(problem: HorizonProblem, path: str | Path, lam: float | None = None) -> None:

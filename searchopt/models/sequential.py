@@ -19,7 +19,7 @@ from ..evaluate import evaluate, plan_looks
 from ..plan import Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .milp import solve_with
+from .milp import solve as milp_solve
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
@@ -32,7 +32,7 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
         sub = replace(
             problem, agents=(problem.agents[a],), fixed_epoch=fe, fixed_aim=fa, fixed_pd=fp
         )
-        res = solve_with(sub, replace(budget, time_limit=left), name="sequential-exact")
+        res = milp_solve(sub, replace(budget, time_limit=left), name="sequential-exact")
         if res.plan is None:
             return SolveResult(
                 "sequential-exact",

@@ -1,0 +1,255 @@
+"""Route branching: the joint MILP by branch and bound over the agents' routes, HiGHS LPs at the
+nodes (models/README.md, "Route branching").
+
+With every agent's route fixed, the LP relaxation of the joint model is integral or nearly so
+(the look-count rows J4 and the slot rows J2-J3 of one route form a near-interval structure); its
+weakness is the mixing of routes (README, "Root gap"). So the master problem max c.v is solved by
+a best-first tree whose nodes fix the route of one more agent: node bound = the LP relaxation with
+those routes fixed (dual simplex, warm-started from the previous node), a node whose LP solution
+is integral is an incumbent, and a node with every route fixed and a fractional LP is solved as
+a route-fixed MIP by HiGHS. A node is pruned when its bound is within the gap tolerance of the
+incumbent; the proven bound is the largest bound of every pruned or open node (never below the
+incumbent), so it stays valid at a time limit.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+
+import highspy
+import numpy as np
+import scipy.sparse as sp
+
+from ..budget import Budget, gap_tolerance
+from .common import Master, ModelData, Row, X, Z
+
+Array = np.ndarray
+INF = highspy.kHighsInf
+FEAS_TOL = 1e-9  # the OA rows need it (milp.FEAS_TOL)
+INT_TOL = 1e-6
+
+
+def _matrix(rows: list[Row], n: int) -> tuple[sp.csr_matrix, Array, Array]:
+    if not rows:
+        return sp.csr_matrix((0, n)), np.zeros(0), np.zeros(0)
+    ri = np.repeat(np.arange(len(rows)), [len(r[0]) for r in rows])
+    ci = np.concatenate([r[0] for r in rows]).astype(np.int64)
+    v = np.concatenate([r[1] for r in rows]).astype(float)
+    a = sp.csr_matrix((v, (ri, ci)), shape=(len(rows), n))
+    lo = np.array([-INF if math.isinf(r[2]) else r[2] for r in rows], float)
+    hi = np.array([INF if math.isinf(r[3]) else r[3] for r in rows], float)
+    return a, lo, hi
+
+
+def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
+    h = highspy.Highs()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("random_seed", budget.seed)
+    h.setOptionValue("threads", 1)
+    h.setOptionValue("presolve", "off" if not integer else "choose")
+    h.setOptionValue("primal_feasibility_tolerance", FEAS_TOL)
+    if integer:
+        h.setOptionValue("mip_feasibility_tolerance", FEAS_TOL)
+    lp = highspy.HighsLp()
+    lp.num_col_ = md.n
+    lp.col_cost_ = np.zeros(md.n)
+    lp.col_lower_ = np.zeros(md.n)
+    lp.col_upper_ = md.ub.astype(float)
+    a, lo, hi = _matrix(md.rows, md.n)
+    a = a.tocsc()
+    lp.num_row_ = a.shape[0]
+    lp.row_lower_, lp.row_upper_ = lo, hi
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+    lp.a_matrix_.start_ = a.indptr
+    lp.a_matrix_.index_ = a.indices
+    lp.a_matrix_.value_ = a.data
+    lp.sense_ = highspy.ObjSense.kMaximize
+    if integer:
+        ik, ck = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
+        lp.integrality_ = [ik if k in (X, Z) else ck for k in md.kind]
+    h.passModel(lp)
+    return h
+
+
+class RouteBranching:
+    """A :class:`~searchopt.models.common.Backend`: best-first branching on agents' routes."""
+
+    def __init__(self, md: ModelData, budget: Budget) -> None:
+        self.md, self.budget = md, budget
+        self.lp = _highs(md, False, budget)
+        self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
+        self.c = np.zeros(md.n)
+        self.a, self.lo, self.hi = _matrix(md.rows, md.n)
+        self.leaves = md.y0 - md.z0
+        self.zub = md.ub[md.z0 : md.y0].astype(float)
+        self.intk = np.isin(md.kind, (X, Z))
+        self.stats = {"nodes": 0, "lps": 0, "mips": 0}
+
+    # ---- Backend ---------------------------------------------------------------------------
+    def set_objective(self, c: Array) -> None:
+        self.c = np.asarray(c, float)
+        idx = np.arange(self.md.n, dtype=np.int32)
+        for h in (self.lp, self.mip):
+            if h is not None:
+                h.changeColsCost(self.md.n, idx, self.c)
+
+    def add_rows(self, rows: list[Row]) -> None:
+        if not rows:
+            return
+        a, lo, hi = _matrix(rows, self.md.n)
+        for h in (self.lp, self.mip):
+            if h is not None:
+                h.addRows(a.shape[0], lo, hi, a.nnz, a.indptr[:-1], a.indices, a.data)
+        self.a = sp.vstack([self.a, a]).tocsr()
+        self.lo, self.hi = np.r_[self.lo, lo], np.r_[self.hi, hi]
+
+    def solve(
+        self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
+    ) -> Master:
+        deadline = time.perf_counter() + time_limit
+        md, la = self.md, self.md.leaf_agent
+
+        def tol(b: float) -> float:
+            return gap_tolerance(b, rel_gap, abs_gap)
+
+        inc, best = -math.inf, None
+        if start is not None and self._feasible(start):
+            inc, best = float(self.c @ start), start.copy()
+        closed = -math.inf  # largest bound of a node pruned within the tolerance
+        seen: set[tuple[int, ...]] = set()  # route combinations already solved as MIPs
+        n_ag = md.problem.n_agents
+        heap: list[tuple[float, int, int, tuple[int, ...]]] = [(-math.inf, 0, 0, (-1,) * n_ag)]
+        count, timed_out = 0, False
+        while heap:
+            nb, depth, _, fix = heap[0]
+            if -nb <= inc + tol(-nb) and nb != -math.inf:
+                break  # best first: every open node is within the tolerance
+            if time.perf_counter() >= deadline:
+                timed_out = True
+                break
+            heapq.heappop(heap)
+            b, v = self._lp(fix, deadline)
+            if v is None:
+                if b == math.inf:  # the LP hit the time limit: keep the parent's bound
+                    heapq.heappush(heap, (nb, depth, count, fix))
+                    timed_out = True
+                    break
+                continue  # infeasible
+            self.stats["nodes"] += 1
+            if b <= inc + tol(b):
+                closed = max(closed, b)
+                continue
+            w = v[self.intk]
+            if np.all(np.abs(w - np.round(w)) <= INT_TOL):
+                inc, best = b, self._round(v)
+                continue
+            z = v[md.z0 : md.y0]
+            free = [a for a in range(n_ag) if fix[a] < 0]
+            routes_int = all(np.max(z[la == a]) >= 1 - INT_TOL for a in free)
+            if routes_int:
+                combo = tuple(int(np.argmax(np.where(la == a, z, -1.0))) for a in range(n_ag))
+                if combo not in seen:
+                    seen.add(combo)
+                    val, bnd, vals = self._mip(combo, deadline, rel_gap, abs_gap)
+                    if vals is not None and val > inc:
+                        inc, best = val, vals
+                    if not free:  # the node is the route-fixed MIP itself
+                        closed = max(closed, bnd)
+                        timed_out = timed_out or bnd > inc + tol(bnd)
+                        continue
+                if not free:
+                    continue
+            # branch on the free agent whose route is the most fractional
+            a = min(free, key=lambda a: (float(np.max(z[la == a])), a))
+            for j in np.flatnonzero(la == a):
+                if self.zub[j] <= 0:
+                    continue
+                count += 1
+                f2 = list(fix)
+                f2[a] = int(j)
+                # children inherit the parent bound; deeper first, then the LP's favourite route
+                heapq.heappush(heap, (-b, -(depth + 1), count + int(1e6 * (1 - z[j])), tuple(f2)))
+        bound = max([inc, closed] + [-h[0] for h in heap if h[0] != -math.inf])
+        if heap and heap[0][0] == -math.inf:
+            bound = math.inf
+        status = "time_limit" if timed_out else "optimal"
+        return Master(status, best, None if math.isinf(bound) else bound)
+
+    # ---- helpers ---------------------------------------------------------------------------
+    def _feasible(self, v: Array) -> bool:
+        r = self.a @ v
+        return bool(
+            np.all(r >= self.lo - 1e-7)
+            and np.all(r <= self.hi + 1e-7)
+            and np.all(v >= -1e-9)
+            and np.all(v <= self.md.ub + 1e-9)
+        )
+
+    def _round(self, v: Array) -> Array:
+        out = v.copy()
+        out[self.intk] = np.round(out[self.intk])
+        return out
+
+    def _zbounds(self, fix: tuple[int, ...]) -> tuple[Array, Array]:
+        la = self.md.leaf_agent
+        lo, hi = np.zeros(self.leaves), self.zub.copy()
+        for a, j in enumerate(fix):
+            if j >= 0:
+                hi[la == a] = 0.0
+                lo[j] = hi[j] = 1.0
+        return lo, hi
+
+    def _lp(self, fix: tuple[int, ...], deadline: float) -> tuple[float, Array | None]:
+        """(bound, values) of the node LP; (-inf, None) infeasible; (inf, None) time limit."""
+        lo, hi = self._zbounds(fix)
+        idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
+        self.lp.changeColsBounds(self.leaves, idx, lo, hi)
+        self.lp.setOptionValue("time_limit", max(deadline - time.perf_counter(), 1e-3))
+        self.lp.run()
+        self.stats["lps"] += 1
+        st = self.lp.getModelStatus()
+        if st == highspy.HighsModelStatus.kOptimal:
+            v = np.asarray(self.lp.getSolution().col_value, float)
+            return float(self.lp.getInfo().objective_function_value), v
+        if st == highspy.HighsModelStatus.kInfeasible:
+            return -math.inf, None
+        return math.inf, None
+
+    def _mip(
+        self, combo: tuple[int, ...], deadline: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of the route-fixed MIP of one route per agent."""
+        if self.mip is None:
+            self.mip = _highs(self.md, True, self.budget)
+            for name, val in self.budget.options.items():
+                self.mip.setOptionValue(name, val)
+            idx = np.arange(self.md.n, dtype=np.int32)
+            self.mip.changeColsCost(self.md.n, idx, self.c)
+            k = len(self.md.rows)  # rows added since (OA cuts) go in as well
+            if self.a.shape[0] > k:
+                a = self.a[k:]
+                self.mip.addRows(
+                    a.shape[0], self.lo[k:], self.hi[k:], a.nnz, a.indptr[:-1], a.indices, a.data
+                )
+        lo, hi = self._zbounds(combo)
+        idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
+        self.mip.changeColsBounds(self.leaves, idx, lo, hi)
+        self.mip.setOptionValue("time_limit", max(deadline - time.perf_counter(), 1e-3))
+        self.mip.setOptionValue("mip_rel_gap", rel_gap)
+        self.mip.setOptionValue("mip_abs_gap", abs_gap)
+        self.mip.run()
+        self.stats["mips"] += 1
+        st = self.mip.getModelStatus()
+        info = self.mip.getInfo()
+        if st == highspy.HighsModelStatus.kInfeasible:
+            return -math.inf, -math.inf, None
+        vals = None
+        if info.primal_solution_status == 2:  # feasible point
+            vals = self._round(np.asarray(self.mip.getSolution().col_value, float))
+        val = float(info.objective_function_value) if vals is not None else -math.inf
+        bnd = float(info.mip_dual_bound)
+        if not math.isfinite(bnd):
+            bnd = math.inf
+        return val, bnd, vals
