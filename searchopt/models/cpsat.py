@@ -15,6 +15,7 @@ that bound and the evaluated objective agree within the tolerance (README, "CP-S
 from __future__ import annotations
 
 import math
+import os
 import time
 
 import numpy as np
@@ -33,7 +34,7 @@ SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 class CpsatBackend:
     """A :class:`~searchopt.models.common.Backend` over CP-SAT."""
 
-    def __init__(self, md: ModelData, budget: Budget) -> None:
+    def __init__(self, md: ModelData, budget: Budget, hint: Array | None = None) -> None:
         self.md, self.budget = md, budget
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
@@ -49,6 +50,20 @@ class CpsatBackend:
                 self.vs.append(v)
         self.add_rows(md.rows)
         self.err = 0.0
+        # routes first (the LP is near-integral once they are fixed; README "Route branching"),
+        # each agent's hinted route before its others
+        zs = np.arange(md.z0, md.y0)
+        pref = np.zeros(len(zs)) if hint is None else -hint[md.z0 : md.y0]
+        order = zs[np.lexsort((pref, md.leaf_agent))]
+        # then the tasks: hinted ones first, then by their single-look reward (a greedy dive)
+        gain = md.lt.gains(md.lt.w, 0, md.lt.n_cands)
+        hx = np.zeros(len(gain)) if hint is None else hint[: md.lt.n_cands]
+        xs = np.lexsort((-gain, -hx))
+        self.m.add_decision_strategy(
+            [self.vs[j] for j in order] + [self.vs[j] for j in xs],
+            cp_model.CHOOSE_FIRST,
+            cp_model.SELECT_MAX_VALUE,
+        )
 
     def add_rows(self, rows: list[Row]) -> None:
         kind = self.md.kind
@@ -91,13 +106,26 @@ class CpsatBackend:
                 )
         sol = cp_model.CpSolver()
         p = sol.parameters
-        p.num_workers = 8 if self.budget.threads is None else max(1, self.budget.threads)
+        p.num_workers = max(1, self.budget.threads or os.cpu_count() or 1)
+        # fitted to the model (benchmarks/results/exact-tried.md): the full LP relaxation
+        # (its bound is tight once the routes are fixed) and, on few workers, the route-first
+        # fixed search beside an LP worker instead of the default portfolio
+        p.linearization_level = 2
+        if p.num_workers == 1:
+            p.search_branching = cp_model.FIXED_SEARCH
+        elif p.num_workers == 2:
+            p.subsolvers.extend(["fixed", "max_lp"])
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
         p.random_seed = self.budget.seed
         p.log_search_progress = self.budget.log
         p.max_time_in_seconds = max(time_limit, 1e-3)
         for k, v in self.budget.options.items():
+            if isinstance(v, list):
+                getattr(p, k).extend(v)
+                continue
+            if k == "search_branching":
+                v = getattr(cp_model, v) if isinstance(v, str) else v
             setattr(p, k, v)
         st = sol.solve(self.m)
         if st == cp_model.INFEASIBLE:
@@ -118,6 +146,6 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     lt = build_looks(problem)
     start = warm_start(problem, lt)
     md = build_model(problem, lt)
-    backend = CpsatBackend(md, budget)
+    backend = CpsatBackend(md, budget, md.encode(start))
     res = optimise(md, backend, budget, "cpsat", time.perf_counter() - t0, start)
     return res.with_info(scale=backend.S, rounding_error_bound=backend.err / backend.S)

@@ -29,6 +29,7 @@ Array = np.ndarray
 INF = highspy.kHighsInf
 FEAS_TOL = 1e-9  # the OA rows need it (milp.FEAS_TOL)
 INT_TOL = 1e-6
+HEURISTIC_SHARE = 0.2
 
 
 def _matrix(rows: list[Row], n: int) -> tuple[sp.csr_matrix, Array, Array]:
@@ -71,6 +72,11 @@ def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
         lp.integrality_ = [ik if k in (X, Z) else ck for k in md.kind]
     h.passModel(lp)
     return h
+
+
+def _limit(h: highspy.Highs, deadline: float) -> None:
+    """HiGHS's time limit counts from the object's creation: add the run time so far."""
+    h.setOptionValue("time_limit", h.getRunTime() + max(deadline - time.perf_counter(), 1e-3))
 
 
 class RouteBranching:
@@ -152,7 +158,10 @@ class RouteBranching:
                 combo = tuple(int(np.argmax(np.where(la == a, z, -1.0))) for a in range(n_ag))
                 if combo not in seen:
                     seen.add(combo)
-                    val, bnd, vals = self._mip(combo, deadline, rel_gap, abs_gap)
+                    # a heuristic MIP (free agents remain) gets a fifth of the time left
+                    now = time.perf_counter()
+                    stop = deadline if not free else now + HEURISTIC_SHARE * (deadline - now)
+                    val, bnd, vals = self._mip(combo, stop, rel_gap, abs_gap)
                     if vals is not None and val > inc:
                         inc, best = val, vals
                     if not free:  # the node is the route-fixed MIP itself
@@ -206,7 +215,10 @@ class RouteBranching:
         lo, hi = self._zbounds(fix)
         idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
         self.lp.changeColsBounds(self.leaves, idx, lo, hi)
-        self.lp.setOptionValue("time_limit", max(deadline - time.perf_counter(), 1e-3))
+        _limit(self.lp, deadline)
+        # the first LP from scratch by primal simplex (dual simplex degenerates on the slew
+        # rows: 27 s against 1.3 s), then dual simplex warm-started from the parent's basis
+        self.lp.setOptionValue("simplex_strategy", 4 if self.stats["lps"] == 0 else 1)
         self.lp.run()
         self.stats["lps"] += 1
         st = self.lp.getModelStatus()
@@ -236,7 +248,7 @@ class RouteBranching:
         lo, hi = self._zbounds(combo)
         idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
         self.mip.changeColsBounds(self.leaves, idx, lo, hi)
-        self.mip.setOptionValue("time_limit", max(deadline - time.perf_counter(), 1e-3))
+        _limit(self.mip, deadline)
         self.mip.setOptionValue("mip_rel_gap", rel_gap)
         self.mip.setOptionValue("mip_abs_gap", abs_gap)
         self.mip.run()
