@@ -108,12 +108,10 @@ class CpsatBackend:
         p = sol.parameters
         p.num_workers = max(1, self.budget.threads or os.cpu_count() or 1)
         # fitted to the model (benchmarks/results/exact-tried.md): the full LP relaxation
-        # (its bound is tight once the routes are fixed) and, on few workers, the route-first
+        # (its bound is tight once the routes are fixed) and, on two workers, the route-first
         # fixed search beside an LP worker instead of the default portfolio
         p.linearization_level = 2
-        if p.num_workers == 1:
-            p.search_branching = cp_model.FIXED_SEARCH
-        elif p.num_workers == 2:
+        if p.num_workers == 2:
             p.subsolvers.extend(["fixed", "max_lp"])
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S

@@ -239,9 +239,7 @@ def solve(problem: HorizonProblem, budget: Budget, name: str = "milp") -> SolveR
     md = build_model(problem, lt)
     backend = RouteBranching(md, budget)
     res = optimise(md, backend, budget, name, time.perf_counter() - t0, start)
-    res.info["backend"] = "highs-route-branching"
-    res.info.update(backend.stats)
-    return res
+    return res.with_info(backend="highs-route-branching", **backend.stats)
 
 
 def export(problem: HorizonProblem, path: str | Path, lam: float | None = None) -> None:
