@@ -259,3 +259,65 @@ def test_solve_names_any_pyomo_solver(instance: Path, capsys: pytest.CaptureFixt
         ["solve", str(instance), "--solver", "coupled", "--pyomo-solver", "glpk"],
         "--pyomo-solver",
     )
+
+
+# ---- the pipeline's command-line surface (issue 6) ------------------------------------------
+def test_version(capsys: pytest.CaptureFixture[str]) -> None:
+    import searchopt
+
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out.strip() == f"searchopt {searchopt.__version__}"
+
+
+def test_instance_equals_the_library_call(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`instance --epoch K` dumps what planning_instances returns for call K (same draw)."""
+    from searchopt.config import load_scenario
+    from searchopt.problem import HorizonProblem
+    from searchopt.simulation import planning_instances
+
+    path = tmp_path / "k3.json"
+    assert run(capsys, "instance", SMALL, "--out", path, "--epoch", "3", "--seed", "2")[0] == 0
+    got = HorizonProblem.load(path)
+    want = planning_instances(load_scenario(SMALL).with_overrides(mission={"seed": 2}), [3])[0]
+    assert got.t0 == want.t0 and got.meta["epoch"] == want.meta["epoch"]
+    assert (got.part_pos == want.part_pos).all() and (got.cell_w == want.cell_w).all()
+
+
+def test_solve_budget_flags(instance: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    s = run_json(
+        capsys,
+        "solve",
+        instance,
+        "--solver",
+        "cpsat",
+        "--threads",
+        "1",
+        "--seed",
+        "7",
+        "--gap",
+        "0.5",
+        "--time-limit",
+        "20",
+        "--json",
+    )
+    assert s["seed"] == 7 and s["status"] == "optimal"
+    assert s["gap"] <= 0.5 and s["rel_gap_tol"] == 0.5
+    for flag, bad in (("--threads", "0"), ("--gap", "1.5"), ("--gap", "nan"), ("--seed", "-1")):
+        assert_bad(capsys, ["solve", instance, "--solver", "milp", flag, bad], flag)
+
+
+def test_solve_prints_the_default_time_limit(
+    instance: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, _, err = run(capsys, "solve", instance, "--solver", "milp")
+    assert code == 0 and "time limit 300 s (the default" in err
+
+
+def test_simulate_snapshot_at(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "run"
+    code, _, err = run(capsys, "simulate", SMALL, "--out", out, "--snapshot-at", "90", "--json")
+    assert code == 0, err
+    assert (out / "snapshot.png").read_bytes()[:8] == PNG
+    assert_bad(capsys, ["simulate", SMALL, "--snapshot-at", "-5"], "--snapshot-at")
