@@ -11,16 +11,16 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import re
 import sys
-import tempfile
+import traceback
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 from pydantic import ValidationError
 
+from . import interrupt
 from .config import InputError, Scenario, load_scenario, validation_error
 
 PROG = "searchopt"
@@ -68,66 +68,46 @@ def _from_exc(file: str | Path, exc: BaseException, default_field: str) -> CliEr
     return CliError(file, default_field, msg)
 
 
-_LOAD_ERRORS = (ValueError, KeyError, TypeError, IndexError, AttributeError, OSError)
+def _limits(args: argparse.Namespace) -> Any:
+    """The resource limits of this run (None with --no-limits)."""
+    from .limits import DEFAULT
+
+    return None if getattr(args, "no_limits", False) else DEFAULT
 
 
-def _read_json(path: str, kind: str) -> dict[str, Any]:
-    try:
-        d = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise _from_exc(path, e, "(file)") from None
-    if not isinstance(d, dict):
-        raise CliError(path, "(top level)", f"not a {kind} document (expected a JSON object)")
-    return d
+def _load_problem(path: str, args: argparse.Namespace) -> Any:
+    """The validated problem file (searchopt.schema; an InputError names file and JSON path)."""
+    from .schema import load_problem
+
+    return load_problem(path, _limits(args))
 
 
-def _load_problem(path: str) -> Any:
-    from .problem import HorizonProblem
+def _load_plan(path: str, args: argparse.Namespace) -> Any:
+    from .schema import load_plan
 
-    d = _read_json(path, "searchopt.horizon-problem")
-    try:
-        return HorizonProblem.from_dict(d)
-    except _LOAD_ERRORS as e:
-        raise _from_exc(path, e, "(problem)") from None
-
-
-def _load_plan(path: str) -> Any:
-    from .plan import Plan
-
-    d = _read_json(path, "searchopt.plan")
-    try:
-        return Plan.from_dict(d)
-    except _LOAD_ERRORS as e:
-        raise _from_exc(path, e, "(plan)") from None
+    return load_plan(path, _limits(args))
 
 
 def _atomic_write(path: str | Path, write: Callable[[str], None]) -> None:
-    """Call ``write(tmp)`` on a temporary file beside ``path``, then move it into place."""
+    """Call ``write(tmp)`` and move the result into place (searchopt.output.write_file)."""
+    from .output import write_file
+
     p = Path(path)
     if p.is_dir():
         raise CliError(p, "(file)", "is a directory")
     try:
-        fd, tmp = tempfile.mkstemp(
-            prefix=f".{p.name}.", suffix=p.suffix or ".tmp", dir=p.parent if str(p.parent) else "."
-        )
+        write_file(p, write)
     except OSError as e:
         raise CliError(p, "(file)", f"cannot write: {e.strerror or e}") from None
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, p)
-    except OSError as e:
-        raise CliError(p, "(file)", f"cannot write: {e.strerror or e}") from None
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
-def _write_json(path: str | Path, obj: Any) -> None:
-    def w(tmp: str) -> None:
-        Path(tmp).write_text(json.dumps(obj, indent=1, default=_jsonable) + "\n", encoding="utf-8")
+def _dump_json(path: str | Path, obj: Any) -> None:
+    Path(path).write_text(
+        json.dumps(obj, indent=1, default=_jsonable, allow_nan=False) + "\n", encoding="utf-8"
+    )
 
-    _atomic_write(path, w)
+
+OUT_FILES = ("metrics.json", "snapshot.png", "cdp.png")
 
 
 def _jsonable(x: Any) -> Any:
@@ -181,9 +161,16 @@ def _scenario(args: argparse.Namespace) -> Scenario:
     if args.seed is not None:
         over["mission"] = {"seed": args.seed}
     try:
-        return sc.with_overrides(**over)
+        sc = sc.with_overrides(**over)
     except ValidationError as e:
         raise validation_error(f, e) from None
+    from .limits import LimitError, check_scenario
+
+    try:
+        check_scenario(sc, _limits(args))
+    except LimitError as e:
+        raise CliError(f, e.field, e.reason) from None
+    return sc
 
 
 # ---- commands ----------------------------------------------------------------------------------
@@ -196,22 +183,29 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if at is not None and not (math.isfinite(at) and at >= 0):
         raise CliError(args.scenario, "--snapshot-at", f"must be a time >= 0 s, got {at}")
     out = Path(args.out) if args.out else None
+    outset = None
     if out is not None:
-        if out.exists() and not out.is_dir():
-            raise CliError(out, "--out", "exists and is not a directory")
-        try:
-            out.mkdir(parents=True, exist_ok=True)
-        except OSError as e:
-            raise CliError(out, "--out", f"cannot create directory: {e.strerror or e}") from None
-    progress = not args.json and not args.no_progress and sys.stderr.isatty()
-    res = simulate(sc, progress=progress, snapshot_at=at)
-    metrics = res.metrics()
-    if out is not None:
-        from . import plots
+        from .output import OutputSet
 
-        _write_json(out / "metrics.json", metrics)
-        _atomic_write(out / "snapshot.png", lambda tmp: plots.save(plots.snapshot(res), tmp))
-        _atomic_write(out / "cdp.png", lambda tmp: plots.save(plots.cdp_plot(res), tmp))
+        outset = OutputSet(out, OUT_FILES)
+        outset.prepare()  # checked before the run: never a whole mission for nothing
+    try:
+        progress = not args.json and not args.no_progress and sys.stderr.isatty()
+        res = simulate(sc, progress=progress, snapshot_at=at)
+        metrics = res.metrics()
+        if outset is not None:
+            from . import plots
+
+            outset.commit(
+                {
+                    "metrics.json": lambda p: _dump_json(p, metrics),
+                    "snapshot.png": lambda p: plots.save(plots.snapshot(res), p),
+                    "cdp.png": lambda p: plots.save(plots.cdp_plot(res), p),
+                }
+            )
+    finally:
+        if outset is not None:
+            outset.release()
     if args.json:
         _print_json(metrics)
         return 0
@@ -299,7 +293,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
                 f"solver {name!r} is not available (backend not installed)",
             )
     budget = _budget(args)
-    pr = _load_problem(args.problem)
+    pr = _load_problem(args.problem, args)
     if args.time_limit is None and SOLVERS[name].exact:
         print(
             f"{PROG}: time limit {DEFAULT_TIME_LIMIT:g} s (the default; --time-limit SEC to "
@@ -311,9 +305,12 @@ def cmd_solve(args: argparse.Namespace) -> int:
             raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")
         from .models.milp import solve_with
 
-        res = solve_with(pr, budget, args.pyomo_solver)
+        _check_pyomo_solver(args.problem, args.pyomo_solver)
+        with interrupt.collecting():
+            res = solve_with(pr, budget, args.pyomo_solver)
     else:
-        res = SOLVERS[name].solve(pr, budget)
+        with interrupt.collecting():
+            res = SOLVERS[name].solve(pr, budget)
     summary = res.summary()
     if args.out:
         if res.plan is None:
@@ -323,7 +320,7 @@ def cmd_solve(args: argparse.Namespace) -> int:
         _atomic_write(args.out, res.plan.save)
     if args.json:
         _print_json(summary)
-        return 0
+        return _solve_code(args.problem, res)
     print(f"{args.problem}: {summary['solver']} {summary['status']}")
     print(
         f"  objective {_fmt(summary['objective'])}   bound {_fmt(summary['bound'])}   "
@@ -335,6 +332,28 @@ def cmd_solve(args: argparse.Namespace) -> int:
     )
     if args.out:
         print(f"  wrote {args.out}")
+    return _solve_code(args.problem, res)
+
+
+def _check_pyomo_solver(problem: str, solver: str) -> None:
+    """A named Pyomo solver that cannot run here is bad input, said before any work."""
+    from .models.milp import _available
+
+    if not _available(solver):
+        raise CliError(
+            problem, "--pyomo-solver", f"solver {solver!r} is not available (not installed?)"
+        )
+
+
+def _solve_code(problem: str, res: Any) -> int:
+    """Exit code of a finished solve: 130 interrupted, 1 (and the reason) on a solver error."""
+    if res.status == "interrupted":
+        print(f"{PROG}: interrupted: returned the incumbent", file=sys.stderr)
+        return 130
+    if res.status == "error":
+        why = _one_line(str(res.info.get("reason", "the solver failed")))
+        print(f"{PROG}: error: {problem}: (solver): {why}", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -342,8 +361,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     """Re-score a saved plan against a saved problem with the one scorer."""
     from .evaluate import PlanError, evaluate
 
-    pr = _load_problem(args.problem)
-    plan = _load_plan(args.plan)
+    pr = _load_problem(args.problem, args)
+    plan = _load_plan(args.plan, args)
     try:
         ev = evaluate(pr, plan)
     except PlanError as e:
@@ -434,6 +453,12 @@ def build_parser() -> argparse.ArgumentParser:
         "(Collins, Riehl & Vegdahl 2007): GBMPS beside exact models.",
     )
     ap.add_argument("--version", action="version", version=f"{PROG} {_version()}")
+    ap.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
+    ap.add_argument(
+        "--no-limits",
+        action="store_true",
+        help="lift the resource limits (README, Limits): the run may then exhaust the machine",
+    )
     sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     p = sub.add_parser("simulate", help="run one receding-horizon search mission")
@@ -505,15 +530,43 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+GLOBAL_FLAGS = ("--debug", "--no-limits")
+
+
+def _hoist(argv: Sequence[str]) -> list[str]:
+    """The global flags moved in front of the command, wherever the user typed them."""
+    args = list(argv)
+    head = [a for a in args if a in GLOBAL_FLAGS]
+    return head + [a for a in args if a not in GLOBAL_FLAGS]
+
+
+def _internal(exc: BaseException, file: str) -> tuple[str, int]:
+    """What an exception escaping a command means: (one line, exit code).
+
+    OverflowError, RecursionError and MemoryError come from sizes the input asked for (the
+    limits are meant to refuse those first): exit 2. Anything else is a bug: exit 1.
+    """
+    msg = _one_line(str(exc)) or type(exc).__name__
+    if isinstance(exc, MemoryError):
+        return f"{file}: (memory): out of memory ({msg}); a smaller input or fewer agents", 2
+    if isinstance(exc, RecursionError):
+        return f"{file}: (input): nested too deeply ({msg})", 2
+    if isinstance(exc, OverflowError):
+        return f"{file}: (input): a number is too large ({msg})", 2
+    return f"internal error: {type(exc).__name__}: {msg} (--debug for the traceback)", 1
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit code (0 ok, 2 bad input)."""
+    """Entry point; returns the exit code (0 ok, 1 internal error, 2 bad input, 130 interrupted)."""
     parser = build_parser()
+    argv = _hoist(sys.argv[1:] if argv is None else argv)
     try:
         args = parser.parse_args(argv)
     except SystemExit as e:
         return e.code if isinstance(e.code, int) else 2
     try:
-        code: int = args.func(args)
+        with interrupt.handlers():
+            code: int = args.func(args)
         return code
     except CliError as e:
         err, code = str(e), e.code
@@ -522,5 +575,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:  # noqa: BLE001 - the one place every other failure is turned into a line
+        if args.debug:
+            traceback.print_exc()
+        err, code = _internal(
+            e, str(getattr(args, "problem", None) or getattr(args, "scenario", "-"))
+        )
     print(f"{PROG}: error: {_one_line(err)}", file=sys.stderr)
     return code

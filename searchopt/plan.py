@@ -48,23 +48,19 @@ class Plan:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Plan:
-        if d.get("format") != "searchopt.plan":
-            raise ValueError("format: not a searchopt.plan document")
-        if d.get("version") != FORMAT_VERSION:
-            raise ValueError(f"version: unsupported version {d.get('version')!r}")
-        agents = []
-        for j, ap in enumerate(d["agents"]):
-            aims: list[Aim] = []
-            for k, q in enumerate(ap["aims"]):
-                if q is not None and len(q) != 2:
-                    raise ValueError(f"agents[{j}].aims[{k}]: an aim is [x, y] or null")
-                aims.append(None if q is None else (float(q[0]), float(q[1])))
-            agents.append(AgentPlan(tuple(int(v) for v in ap["path"]), tuple(aims)))
-        return cls(tuple(agents))
+        """Validate a document (``searchopt.schema``: strict ids, finite aims) and build it."""
+        from .schema import plan_from_dict
+
+        plan: Plan = plan_from_dict(d)
+        return plan
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(self.to_dict(), indent=1), encoding="utf-8")
 
     @classmethod
     def load(cls, path: str | Path) -> Plan:
-        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
+        """Read and validate a file; errors name it (``searchopt.schema.SchemaError``)."""
+        from .schema import load_plan
+
+        plan: Plan = load_plan(path)
+        return plan

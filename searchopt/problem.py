@@ -236,58 +236,22 @@ class HorizonProblem:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> HorizonProblem:
-        if d.get("format") != "searchopt.horizon-problem":
-            raise ValueError("format: not a searchopt.horizon-problem document")
-        if d.get("version") != FORMAT_VERSION:
-            raise ValueError(f"version: unsupported version {d.get('version')!r}")
-        g, s = d["grid"], d["sensor"]
-        grid = GridSpec(float(g["width_km"]), float(g["height_km"]), float(g["cell_km"]))
-        cell_w = np.zeros(grid.n)
-        cell_w[np.asarray(d["cells"]["index"], int)] = np.asarray(d["cells"]["weight"], float)
-        p = d["particles"]
-        pw = np.asarray(p["weight"], float)
-        pp = np.asarray(p["position"], float).reshape(-1, len(pw), 2)
-        fl = d.get("fixed_looks", {"epoch": [], "aim": [], "p_d": []})
-        return cls(
-            grid=grid,
-            sensor=SensorModel(
-                float(s["r_fov_km"]),
-                float(s["r_for_km"]),
-                float(s["p_detect"]),
-                float(s.get("range_falloff", 0.0)),
-                float(s["period_s"]),
-                None if s.get("slew_km") is None else float(s["slew_km"]),
-            ),
-            speed=float(d["speed_km_s"]),
-            horizon=int(d["horizon"]),
-            objective=d["objective"],
-            graph=Graph.from_dict(d["graph"]),
-            agents=tuple(
-                AgentState(
-                    tuple(ag["position"]),
-                    tuple(int(v) for v in ag["committed"]),
-                    ag.get("previous"),
-                    None if ag.get("last_aim") is None else tuple(ag["last_aim"]),
-                )
-                for ag in d["agents"]
-            ),
-            cell_w=cell_w,
-            part_w=pw,
-            part_pos=pp,
-            part_track=np.asarray(p["track"], int),
-            fixed_epoch=np.asarray(fl["epoch"], int),
-            fixed_aim=np.asarray(fl["aim"], float).reshape(-1, 2),
-            fixed_pd=np.asarray(fl["p_d"], float),
-            t0=float(d.get("t0_s", 0.0)),
-            meta=dict(d.get("meta", {})),
-        )
+        """Validate a document (``searchopt.schema``: strict types, ranges, limits) and build it."""
+        from .schema import problem_from_dict
+
+        pr: HorizonProblem = problem_from_dict(d)
+        return pr
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(self.to_dict()), encoding="utf-8")
 
     @classmethod
     def load(cls, path: str | Path) -> HorizonProblem:
-        return cls.from_dict(json.loads(Path(path).read_text(encoding="utf-8")))
+        """Read and validate a file; errors name it (``searchopt.schema.SchemaError``)."""
+        from .schema import load_problem
+
+        pr: HorizonProblem = load_problem(path)
+        return pr
 
 
 def required_epochs(trees: tuple[RouteTree, ...]) -> int:

@@ -242,18 +242,13 @@ def test_solve_names_any_pyomo_solver(instance: Path, capsys: pytest.CaptureFixt
     )
     base = run_json(capsys, "solve", instance, "--solver", "milp", "--json")
     assert ok["status"] == "optimal" and ok["objective"] == pytest.approx(base["objective"])
-    miss = run_json(
+    # an unavailable Pyomo solver is refused before any work, with the reason (issue 7)
+    assert_bad(
         capsys,
-        "solve",
-        instance,
-        "--solver",
-        "milp",
+        ["solve", str(instance), "--solver", "milp", "--pyomo-solver", "no_such_solver_xyz"],
         "--pyomo-solver",
-        "no_such_solver_xyz",
-        "--json",
+        "not available",
     )
-    assert miss["status"] == "error" and "not available" in miss["reason"]
-    assert miss["objective"] is None and miss["bound"] is None
     assert_bad(
         capsys,
         ["solve", str(instance), "--solver", "coupled", "--pyomo-solver", "glpk"],

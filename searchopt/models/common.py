@@ -26,6 +26,7 @@ from typing import Protocol
 
 import numpy as np
 
+from .. import interrupt
 from ..budget import STALL_ROUNDS, Budget
 from ..evaluate import evaluate
 from ..looks import LookTable, build_looks
@@ -412,7 +413,7 @@ def _slew_rows(lt: LookTable, y0: int, ub: Array) -> list[Row]:
 # ---- the solve loop shared by the backends ------------------------------------------------
 @dataclass
 class Master:
-    status: str  # optimal | time_limit | infeasible | error
+    status: str  # optimal | time_limit | interrupted | infeasible | error
     values: Array | None
     bound: float | None
     reason: str = ""
@@ -460,9 +461,23 @@ def optimise(
     bound nor the incumbent moved by a hundredth of the tolerance with "feasible" and the reason
     "stalled" (the bound stays the proven one).
     """
+    with interrupt.solving():
+        res = _optimise(md, backend, budget, name, build_s, start)
+    interrupt.check()  # a mission (not `solve`) ends at a signal, after the solver stopped
+    return res
+
+
+def _optimise(
+    md: ModelData,
+    backend: Backend,
+    budget: Budget,
+    name: str,
+    build_s: float,
+    start: Plan | None = None,
+) -> SolveResult:
     t0 = time.perf_counter()
     pr = md.problem
-    deadline = t0 + budget.time_limit
+    deadline = t0 + budget.time_limit - build_s  # the build is part of the time limit
     best = start if start is not None else warm_start(pr, md.lt)
     best_ev = evaluate(pr, best)
     lam = best_ev.objective if md.rate else 0.0
@@ -471,6 +486,9 @@ def optimise(
     while True:
         it += 1
         left = deadline - time.perf_counter()
+        if interrupt.requested():
+            status = "interrupted"
+            break
         if left <= 0:
             status = "time_limit"
             break
@@ -496,6 +514,9 @@ def optimise(
             if ev.objective > best_ev.objective:
                 best, best_ev = plan, ev
         bound = max(bound, best_ev.objective)
+        if res.status == "interrupted" or interrupt.requested():
+            status = "interrupted"
+            break
         if res.status == "time_limit":
             status = "time_limit"
             break

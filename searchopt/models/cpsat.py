@@ -21,6 +21,7 @@ import time
 import numpy as np
 from ortools.sat.python import cp_model
 
+from .. import interrupt
 from ..budget import Budget
 from ..looks import build_looks
 from ..problem import HorizonProblem
@@ -118,6 +119,7 @@ class CpsatBackend:
         p.random_seed = self.budget.seed
         p.log_search_progress = self.budget.log
         p.max_time_in_seconds = max(time_limit, 1e-3)
+        p.catch_sigint_signal = False  # its own handler aborts when the solve runs in a thread
         for k, v in self.budget.options.items():
             if isinstance(v, list):
                 getattr(p, k).extend(v)
@@ -125,7 +127,7 @@ class CpsatBackend:
             if k == "search_branching":
                 v = getattr(cp_model, v) if isinstance(v, str) else v
             setattr(p, k, v)
-        st = sol.solve(self.m)
+        st = interrupt.run_waiting(lambda: sol.solve(self.m), sol.stop_search)
         if st == cp_model.INFEASIBLE:
             return Master("infeasible", None, None, "the CP-SAT model is infeasible")
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
@@ -135,7 +137,8 @@ class CpsatBackend:
             vals = np.array([sol.value(v) for v in self.vs], float)
             vals[self.md.kind == T] /= self.S
         bound = (sol.best_objective_bound + self.err) / self.S if st != cp_model.UNKNOWN else None
-        return Master("optimal" if st == cp_model.OPTIMAL else "time_limit", vals, bound)
+        status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
+        return Master("interrupted" if interrupt.requested() else status, vals, bound)
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:

@@ -20,6 +20,7 @@ import numpy as np
 import pyomo.environ as pyo
 from pyomo.core.expr.numeric_expr import LinearExpression
 
+from .. import interrupt
 from ..budget import Budget
 from ..evaluate import evaluate
 from ..looks import build_looks
@@ -107,6 +108,9 @@ class PyomoBackend:
                 "mip_feasibility_tolerance": FEAS_TOL,
                 **budget.options,
             }
+            # load the model into HiGHS now, so the translation counts as build time (the
+            # time limit then holds for the whole solve, not only for HiGHS's own clock)
+            self.opt.set_instance(self.m)
         else:
             self.opt = pyo.SolverFactory(solver)
 
@@ -140,7 +144,7 @@ class PyomoBackend:
         t0 = time.perf_counter()
         self.opt.config.time_limit = max(time_limit, 1e-3)
         self.opt.config.warmstart = warm
-        res = self.opt.solve(self.m)
+        res = self._run()
         if warm and res.best_feasible_objective is not None:
             # HiGHS 1.16 can report the MIP start as the solution of a model its presolve
             # solved outright (objective value and column values disagree): solve again cold.
@@ -151,22 +155,51 @@ class PyomoBackend:
                 left = time_limit - (time.perf_counter() - t0)
                 self.opt.config.time_limit = max(left, 1e-3)
                 self.opt._solver_model.clearSolver()
-                res = self.opt.solve(self.m)
+                res = self._run()
         tc = res.termination_condition
+        if tc == TC.unknown and interrupt.requested():
+            return self._interrupted()
         if tc == TC.infeasible:
             return Master("infeasible", None, None, "the MILP is infeasible")
-        if tc not in (TC.optimal, TC.maxTimeLimit, TC.objectiveLimit, TC.maxIterations):
+        if tc not in (
+            TC.optimal,
+            TC.maxTimeLimit,
+            TC.objectiveLimit,
+            TC.maxIterations,
+            TC.interrupted,
+        ):
             return Master("error", None, None, f"HiGHS ended with {tc}")
         vals = None
         if res.best_feasible_objective is not None:
             self.opt.load_vars()
             vals = self._values()
         bound = res.best_objective_bound
-        return Master(
-            "optimal" if tc == TC.optimal else "time_limit",
-            vals,
-            None if bound is None else float(bound),
-        )
+        status = {TC.optimal: "optimal", TC.interrupted: "interrupted"}.get(tc, "time_limit")
+        return Master(status, vals, None if bound is None else float(bound))
+
+    def _interrupted(self) -> Master:
+        """HiGHS stopped by a signal (APPSI maps kInterrupt to "unknown"): its incumbent, if
+        it has one, and its proven dual bound."""
+        h = self.opt._solver_model
+        info = h.getInfo()
+        vals = None
+        if info.primal_solution_status == 2:  # kSolutionStatusFeasible
+            self.opt.load_vars()
+            vals = self._values()
+        b = float(info.mip_dual_bound)
+        return Master("interrupted", vals, b if math.isfinite(b) else None)
+
+    def _run(self) -> Any:
+        """One APPSI solve; a signal cancels it through HiGHS's interrupt callback."""
+
+        def cancel() -> None:
+            h = getattr(self.opt, "_solver_model", None)
+            if h is not None:
+                h.cancelSolve()
+
+        # in a worker thread: HiGHS calls its interrupt callback from its own threads, where
+        # Python never runs a signal handler; the main thread waits and handles the signal
+        return interrupt.run_waiting(lambda: self.opt.solve(self.m), cancel)
 
     def _solve_generic(self, time_limit: float, warm: bool) -> Master:
         from pyomo.opt import TerminationCondition as TC
