@@ -77,15 +77,16 @@ def _limits(args: argparse.Namespace) -> Any:
 
 def _load_problem(path: str, args: argparse.Namespace) -> Any:
     """The validated problem file (searchopt.schema; an InputError names file and JSON path)."""
-    from .schema import load_problem
+    from .problem import HorizonProblem
 
-    return load_problem(path, _limits(args))
+    return HorizonProblem.load(path, limits=_limits(args))
 
 
 def _load_plan(path: str, args: argparse.Namespace) -> Any:
-    from .schema import load_plan
+    from .plan import Plan
+    from .schema import read_json
 
-    return load_plan(path, _limits(args))
+    return Plan.from_doc(read_json(path, _limits(args)), path)
 
 
 def _atomic_write(path: str | Path, write: Callable[[str], None]) -> None:
@@ -293,6 +294,8 @@ def cmd_solve(args: argparse.Namespace) -> int:
                 f"solver {name!r} is not available (backend not installed)",
             )
     budget = _budget(args)
+    if args.pyomo_solver is not None and name == "milp":
+        _check_pyomo_solver(args.problem, args.pyomo_solver)  # before any work
     pr = _load_problem(args.problem, args)
     if args.time_limit is None and SOLVERS[name].exact:
         print(
@@ -305,7 +308,6 @@ def cmd_solve(args: argparse.Namespace) -> int:
             raise CliError(args.problem, "--pyomo-solver", "goes with --solver milp only")
         from .models.milp import solve_with
 
-        _check_pyomo_solver(args.problem, args.pyomo_solver)
         with interrupt.collecting():
             res = solve_with(pr, budget, args.pyomo_solver)
     else:

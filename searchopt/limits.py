@@ -27,7 +27,6 @@ from scipy.sparse import csr_matrix
 
 if TYPE_CHECKING:
     from .config import Scenario
-    from .schema import ProblemDoc
 
 HARD_MAX_CELLS = 2**31 - 1  # cell indices are int32-safe; never overridable
 BYTES_PER_LOOK = 48  # cov_el, the sort keys and the bincount scratch of build_looks
@@ -121,6 +120,13 @@ def _num(x: float) -> str:
     return f"{int(round(x)):,}"
 
 
+def n_cells(width: float, height: float, cell: float) -> float:
+    """nx * ny of GridSpec's rule as a float: no allocation, inf if absurd."""
+    nx = max(1.0, math.floor(min(width / cell + 1e-9, 1e300)))
+    ny = max(1.0, math.floor(min(height / cell + 1e-9, 1e300)))
+    return nx * ny
+
+
 # ---- counting candidate paths -------------------------------------------------------------------
 def count_paths(
     n_vertices: int, edges: np.ndarray, start: int, prev: int | None, horizon: int
@@ -170,12 +176,10 @@ def count_paths(
 
 
 # ---- instances ----------------------------------------------------------------------------------
-def estimate_problem(doc: ProblemDoc) -> Estimate:
-    """The work of one HorizonProblem document (validated by :mod:`searchopt.schema`)."""
-    from .schema import n_cells
-
+def estimate_problem(doc: Any) -> Estimate:
+    """The work of one HorizonProblem document (a ``schema.ProblemDoc``, already validated)."""
     g, s = doc.grid, doc.sensor
-    cells = n_cells(g)
+    cells = n_cells(g.width_km, g.height_km, g.cell_km)
     pos = np.asarray(doc.graph.positions, float).reshape(-1, 2)
     edges = np.asarray(doc.graph.edges, np.int64).reshape(-1, 2)
     elen = np.linalg.norm(pos[edges[:, 0]] - pos[edges[:, 1]], axis=1) if len(edges) else [0.0]
@@ -259,10 +263,7 @@ def estimate_scenario(sc: Scenario, agents: int | None = None) -> Estimate:
     """The work of one simulated mission: grid, epochs, particles, one replan's look table."""
     w, h = sc.region.width_km, sc.region.height_km
     cell = sc.cell_km
-    with np.errstate(over="ignore"):
-        cells = max(1.0, math.floor(min(w / cell + 1e-9, 1e300))) * max(
-            1.0, math.floor(min(h / cell + 1e-9, 1e300))
-        )
+    cells = n_cells(w, h, cell)
     period = sc.sensor.period_s
     step = sc.uav.speed_km_s * period
     m = agents or sc.uav.agents

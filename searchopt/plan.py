@@ -49,10 +49,14 @@ class Plan:
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> Plan:
         """Validate a document (``searchopt.schema``: strict ids, finite aims) and build it."""
-        from .schema import plan_from_dict
+        return cls.from_doc(d)
 
-        plan: Plan = plan_from_dict(d)
-        return plan
+    @classmethod
+    def from_doc(cls, d: Any, file: str | Path = "(plan)") -> Plan:
+        from .schema import validate_plan
+
+        doc = validate_plan(d, file)
+        return cls(tuple(AgentPlan(tuple(ap.path), tuple(ap.aims)) for ap in doc.agents))
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(self.to_dict(), indent=1), encoding="utf-8")
@@ -60,7 +64,6 @@ class Plan:
     @classmethod
     def load(cls, path: str | Path) -> Plan:
         """Read and validate a file; errors name it (``searchopt.schema.SchemaError``)."""
-        from .schema import load_plan
+        from .schema import read_json
 
-        plan: Plan = load_plan(path)
-        return plan
+        return cls.from_doc(read_json(path), path)

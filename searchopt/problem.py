@@ -21,6 +21,7 @@ import numpy as np
 
 from .belief import GridSpec
 from .graph import Graph
+from .limits import DEFAULT as DEFAULT_LIMITS
 from .routes import AgentState, Route, RouteNode, RouteTree, candidate_paths, route_tree
 from .sensor import Looks, SensorModel, log_nondetect
 
@@ -235,23 +236,63 @@ class HorizonProblem:
         }
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> HorizonProblem:
-        """Validate a document (``searchopt.schema``: strict types, ranges, limits) and build it."""
-        from .schema import problem_from_dict
+    def from_dict(
+        cls, d: dict[str, Any], *, file: str | Path = "(problem)", limits: Any = DEFAULT_LIMITS
+    ) -> HorizonProblem:
+        """Validate a document (``searchopt.schema``: strict types, ranges, the size of the
+        work against ``limits``, None: unlimited) and build it; errors name ``file``."""
+        from .schema import finish_problem, validate_problem
 
-        pr: HorizonProblem = problem_from_dict(d)
-        return pr
+        doc, n_ep = validate_problem(d, file, limits)
+        g, s, p, fl, gd = doc.grid, doc.sensor, doc.particles, doc.fixed_looks, doc.graph
+        grid = GridSpec(g.width_km, g.height_km, g.cell_km)
+        cell_w = np.zeros(grid.n)
+        cell_w[np.asarray(doc.cells.index, int)] = np.asarray(doc.cells.weight, float)
+        pw = np.asarray(p.weight, float)
+        pp = np.asarray(p.position, float).reshape(n_ep, len(pw), 2)
+        graph = Graph(
+            np.asarray(gd.positions, float).reshape(-1, 2),
+            np.asarray(gd.edges, np.int64).reshape(-1, 2),
+            np.asarray(gd.active, bool),
+            gd.kind,
+        )
+        pr = cls(
+            grid=grid,
+            sensor=SensorModel(
+                s.r_fov_km, s.r_for_km, s.p_detect, s.range_falloff, s.period_s, s.slew_km
+            ),
+            speed=doc.speed_km_s,
+            horizon=doc.horizon,
+            objective=doc.objective,
+            graph=graph,
+            agents=tuple(
+                AgentState(
+                    (ag.position[0], ag.position[1]), tuple(ag.committed), ag.previous, ag.last_aim
+                )
+                for ag in doc.agents
+            ),
+            cell_w=cell_w,
+            part_w=pw,
+            part_pos=pp,
+            part_track=np.asarray(p.track, int),
+            fixed_epoch=np.asarray(fl.epoch, int),
+            fixed_aim=np.asarray(fl.aim, float).reshape(-1, 2),
+            fixed_pd=np.asarray(fl.p_d, float),
+            t0=doc.t0_s,
+            meta=dict(doc.meta),
+        )
+        out: HorizonProblem = finish_problem(pr, doc, file, n_ep)
+        return out
 
     def save(self, path: str | Path) -> None:
         Path(path).write_text(json.dumps(self.to_dict()), encoding="utf-8")
 
     @classmethod
-    def load(cls, path: str | Path) -> HorizonProblem:
+    def load(cls, path: str | Path, *, limits: Any = DEFAULT_LIMITS) -> HorizonProblem:
         """Read and validate a file; errors name it (``searchopt.schema.SchemaError``)."""
-        from .schema import load_problem
+        from .schema import read_json
 
-        pr: HorizonProblem = load_problem(path)
-        return pr
+        return cls.from_dict(read_json(path, limits), file=path, limits=limits)
 
 
 def required_epochs(trees: tuple[RouteTree, ...]) -> int:

@@ -229,10 +229,10 @@ def _validate(model: type[_Doc], d: Any, file: str | Path, fmt: str) -> Any:
         raise SchemaError(file, "(json)", MAX_DEPTH_HINT) from None
 
 
-def problem_from_dict(
+def validate_problem(
     d: Any, file: str | Path = "(problem)", limits: lim.Limits | None = lim.DEFAULT
-) -> Any:
-    """A validated :class:`~searchopt.problem.HorizonProblem` (or :class:`SchemaError`)."""
+) -> tuple[ProblemDoc, int]:
+    """Stages 2-4 before any array is built: (the document, its number of epochs)."""
     doc: ProblemDoc = _validate(ProblemDoc, d, file, PROBLEM_FORMAT)
     n_epochs = _check(doc, file)
     if limits is not None:
@@ -241,37 +241,19 @@ def problem_from_dict(
             limits.check(est)
         except lim.LimitError as e:
             raise SchemaError(file, e.field, e.reason) from None
-    return _build(doc, file, n_epochs)
+    return doc, n_epochs
 
 
-def load_problem(path: str | Path, limits: lim.Limits | None = lim.DEFAULT) -> Any:
-    return problem_from_dict(read_json(path, limits), path, limits)
-
-
-def plan_from_dict(d: Any, file: str | Path = "(plan)") -> Any:
-    """A validated :class:`~searchopt.plan.Plan` (or :class:`SchemaError`)."""
-    from .plan import AgentPlan, Plan
-
+def validate_plan(d: Any, file: str | Path = "(plan)") -> PlanDoc:
+    """A validated plan document (or :class:`SchemaError`)."""
     doc: PlanDoc = _validate(PlanDoc, d, file, PLAN_FORMAT)
-    return Plan(tuple(AgentPlan(tuple(ap.path), tuple(ap.aims)) for ap in doc.agents))
-
-
-def load_plan(path: str | Path, limits: lim.Limits | None = lim.DEFAULT) -> Any:
-    return plan_from_dict(read_json(path, limits), path)
+    return doc
 
 
 # ---- cross-field rules --------------------------------------------------------------------------
 def _inside(xy: tuple[float, float], w: float, h: float) -> bool:
     tol = POS_TOL * max(w, h, 1.0)
     return -tol <= xy[0] <= w + tol and -tol <= xy[1] <= h + tol
-
-
-def n_cells(g: GridDoc) -> float:
-    """nx * ny of the grid as a float (no allocation; GridSpec's rule, inf if absurd)."""
-    with np.errstate(over="ignore"):
-        nx = max(1.0, math.floor(min(g.width_km / g.cell_km + 1e-9, 1e300)))
-        ny = max(1.0, math.floor(min(g.height_km / g.cell_km + 1e-9, 1e300)))
-    return nx * ny
 
 
 def _check(doc: ProblemDoc, file: str | Path) -> int:
@@ -286,7 +268,7 @@ def _check(doc: ProblemDoc, file: str | Path) -> int:
         raise bad(
             "sensor.r_fov_km", f"{s.r_fov_km} exceeds r_for_km {s.r_for_km} (FOV lies inside FOR)"
         )
-    nc = n_cells(doc.grid)
+    nc = lim.n_cells(doc.grid.width_km, doc.grid.height_km, doc.grid.cell_km)
     if nc > lim.HARD_MAX_CELLS:
         raise bad(
             "grid.cell_km", f"the grid would have {nc:.3g} cells (at most {lim.HARD_MAX_CELLS:.3g})"
@@ -364,51 +346,12 @@ def _check(doc: ProblemDoc, file: str | Path) -> int:
 
 
 # ---- building -----------------------------------------------------------------------------------
-def _build(doc: ProblemDoc, file: str | Path, n_ep: int) -> Any:
-    from .belief import GridSpec
-    from .graph import Graph
-    from .problem import AgentState, HorizonProblem, SensorModel
-
-    g, s = doc.grid, doc.sensor
-    grid = GridSpec(g.width_km, g.height_km, g.cell_km)
-    cell_w = np.zeros(grid.n)
-    cell_w[np.asarray(doc.cells.index, int)] = np.asarray(doc.cells.weight, float)
-    p = doc.particles
-    pw = np.asarray(p.weight, float)
-    pp = np.asarray(p.position, float).reshape(n_ep, len(pw), 2)
+def finish_problem(pr: Any, doc: ProblemDoc, file: str | Path, n_ep: int) -> Any:
+    """Stage 4 on the built problem (its route trees): every agent has a candidate path, the
+    particles are predicted for every epoch the routes need, the derived section agrees.
+    Returns the problem (with an empty particle array of the needed epochs if it has none)."""
     fl = doc.fixed_looks
-    gd = doc.graph
-    graph = Graph(
-        np.asarray(gd.positions, float).reshape(-1, 2),
-        np.asarray(gd.edges, np.int64).reshape(-1, 2),
-        np.asarray(gd.active, bool),
-        gd.kind,
-    )
-    pr = HorizonProblem(
-        grid=grid,
-        sensor=SensorModel(
-            s.r_fov_km, s.r_for_km, s.p_detect, s.range_falloff, s.period_s, s.slew_km
-        ),
-        speed=doc.speed_km_s,
-        horizon=doc.horizon,
-        objective=doc.objective,
-        graph=graph,
-        agents=tuple(
-            AgentState(
-                (ag.position[0], ag.position[1]), tuple(ag.committed), ag.previous, ag.last_aim
-            )
-            for ag in doc.agents
-        ),
-        cell_w=cell_w,
-        part_w=pw,
-        part_pos=pp,
-        part_track=np.asarray(p.track, int),
-        fixed_epoch=np.asarray(fl.epoch, int),
-        fixed_aim=np.asarray(fl.aim, float).reshape(-1, 2),
-        fixed_pd=np.asarray(fl.p_d, float),
-        t0=doc.t0_s,
-        meta=dict(doc.meta),
-    )
+    pw = pr.part_w
     for a in range(pr.n_agents):
         if not pr.routes(a):
             v = doc.agents[a].committed[-1]

@@ -58,10 +58,10 @@ def test_limit_is_refused_with_the_estimate_and_lifted_with_none() -> None:
     d = json.loads(BASE.read_text())
     tight = limits.Limits(max_paths=1)
     with pytest.raises(schema.SchemaError) as e:
-        schema.problem_from_dict(d, "f.json", tight)
+        HorizonProblem.from_dict(d, file="f.json", limits=tight)
     assert e.value.field == "horizon"
     assert "2 paths, more than the limit of 1 (--no-limits to override)" in e.value.reason
-    assert schema.problem_from_dict(d, "f.json", None).horizon == d["horizon"]
+    assert HorizonProblem.from_dict(d, file="f.json", limits=None).horizon == d["horizon"]
 
 
 def _scenario(tmp: Path, **subs: str) -> Path:

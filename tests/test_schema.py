@@ -128,7 +128,7 @@ def test_problem_mutation_is_refused_with_its_json_path(
 ) -> None:
     doc = mutate(base_doc(), path, value)
     with pytest.raises(schema.SchemaError) as e:
-        schema.problem_from_dict(doc, "inst.json")
+        HorizonProblem.from_dict(doc, file="inst.json")
     assert e.value.file == "inst.json"
     assert e.value.field == where, str(e.value)
     assert why in e.value.reason, str(e.value)
@@ -139,7 +139,7 @@ def test_particles_for_one_epoch_only() -> None:
     doc = base_doc()
     doc["particles"]["position"] = doc["particles"]["position"][:1]
     with pytest.raises(schema.SchemaError, match=r"particles\.position: predicted for 1 epochs"):
-        schema.problem_from_dict(doc, "inst.json")
+        HorizonProblem.from_dict(doc, file="inst.json")
 
 
 def test_duplicated_cell_indices_are_refused() -> None:
@@ -147,7 +147,7 @@ def test_duplicated_cell_indices_are_refused() -> None:
     i = doc["cells"]["index"]
     doc["cells"]["index"] = [i[0], i[0], *i[2:]]
     with pytest.raises(schema.SchemaError) as e:
-        schema.problem_from_dict(doc, "inst.json")
+        HorizonProblem.from_dict(doc, file="inst.json")
     assert e.value.field == "cells.index[1]" and "appears twice" in e.value.reason
 
 
@@ -231,7 +231,7 @@ def test_plan_mutation_is_refused_with_its_json_path(
     path: str, value: Any, where: str, why: str
 ) -> None:
     with pytest.raises(schema.SchemaError) as e:
-        schema.plan_from_dict(mutate(base_plan(), path, value), "plan.json")
+        Plan.from_doc(mutate(base_plan(), path, value), "plan.json")
     assert (e.value.file, e.value.field) == ("plan.json", where), str(e.value)
     assert why in e.value.reason, str(e.value)
 
