@@ -14,8 +14,8 @@ import platform
 import statistics
 from pathlib import Path
 
+from searchopt.library import instances, paper_problem
 from searchopt.models import cpsat, milp
-from searchopt.models.library import instances, paper_problem
 from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget
 

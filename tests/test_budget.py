@@ -11,8 +11,9 @@ import pytest
 from searchopt.budget import ABS_GAP, REL_GAP, STALL_ROUNDS, Budget, gap_closed
 from searchopt.models import cpsat, milp
 from searchopt.models.common import Master, T, build_model, optimise
-from searchopt.models.library import tiny_problem
 from searchopt.problem import HorizonProblem
+
+from .helpers import tiny_problem
 
 
 def test_gap_test_by_hand() -> None:

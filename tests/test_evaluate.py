@@ -7,8 +7,9 @@ import pytest
 from searchopt.budget import Budget
 from searchopt.evaluate import PlanError, evaluate
 from searchopt.models import milp
-from searchopt.models.library import tiny_problem
 from searchopt.plan import AgentPlan, Plan
+
+from .helpers import tiny_problem
 
 
 def test_exact_plan_aims_are_candidates_and_a_moved_aim_is_flagged() -> None:

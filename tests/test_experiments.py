@@ -20,8 +20,9 @@ from searchopt.experiments import apply_overrides, load, load_spec, stats
 from searchopt.experiments.store import open_store
 from searchopt.experiments.tasks import FixedRoutes, run_task
 from searchopt.models import bruteforce, milp
-from searchopt.models.library import tiny_problem
 from searchopt.registry import get
+
+from .helpers import tiny_problem
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "experiments" / "scenarios" / "small.toml"

@@ -20,7 +20,7 @@ from searchopt.planners.schedule import (
     tree_greedy,
 )
 
-from .conftest import (
+from .helpers import (
     make_problem,
     ref_centres,
     ref_covered,

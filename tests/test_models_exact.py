@@ -7,9 +7,10 @@ import pytest
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, cpsat, milp, sequential
 from searchopt.models.common import build_model
-from searchopt.models.library import tiny_problem
 from searchopt.planners.gbmps import solve_gbmps
 from searchopt.registry import Budget
+
+from .helpers import tiny_problem
 
 REL = 1e-6
 

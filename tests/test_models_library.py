@@ -9,10 +9,12 @@ from pathlib import Path
 import pytest
 
 from searchopt.evaluate import evaluate
+from searchopt.library import paper_problem
 from searchopt.models import bruteforce, cpsat, milp
-from searchopt.models.library import paper_problem, tiny_problem
 from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget, get, solver_names
+
+from .helpers import tiny_problem
 
 INST = Path(__file__).resolve().parents[1] / "models" / "instances"
 FAST = [
@@ -38,7 +40,7 @@ def optima() -> dict[str, dict[str, str]]:
 def test_known_optimum(name: str) -> None:
     rows = optima()
     if name not in rows:
-        pytest.skip("models/instances not generated (python -m searchopt.models.library)")
+        pytest.skip("models/instances not generated (python -m searchopt.library)")
     pr = HorizonProblem.load(INST / f"{name}.json")
     opt = float(rows[name]["optimal"])
     for mod in (milp, cpsat):

@@ -14,10 +14,11 @@ import pytest
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, milp
 from searchopt.models.common import U, build_model
-from searchopt.models.library import tiny_problem
 from searchopt.models.routebb import RouteBranching
 from searchopt.plan import AgentPlan, Plan
 from searchopt.registry import Budget
+
+from .helpers import tiny_problem
 
 CONFIGS = [
     (2, 1, None, "reward"),

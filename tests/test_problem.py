@@ -14,7 +14,7 @@ from searchopt.graph import Graph
 from searchopt.plan import Plan
 from searchopt.problem import AgentState, HorizonProblem
 
-from .conftest import make_problem, random_plan, ref_route
+from .helpers import make_problem, random_plan, ref_route
 
 S2 = math.sqrt(0.5)
 

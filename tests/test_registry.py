@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from searchopt.budget import Budget
-from searchopt.models.library import tiny_problem
 from searchopt.registry import PLANNERS, SOLVERS, SolverEntry, get, planner, solve
+
+from .helpers import tiny_problem
 
 
 def test_capabilities() -> None:

@@ -15,7 +15,7 @@ from searchopt.plan import AgentPlan, Plan
 from searchopt.planners.gbmps import for_scores
 from searchopt.problem import AgentState, HorizonProblem, SensorModel
 
-from .conftest import CELL, make_problem, random_plan, ref_centres, ref_evaluate, tiny_graph
+from .helpers import CELL, make_problem, random_plan, ref_centres, ref_evaluate, tiny_graph
 
 # Hand instance. R = 4 x 4 km, s = 1.0607 -> 3 x 3 cells of 4/3 km, centres 2/3, 2, 10/3.
 # Weighted elements: cell A = #0 at (2/3, 2/3) w 0.3; cell B = #4 at (2, 2) w 0.2;

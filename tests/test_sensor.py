@@ -14,7 +14,7 @@ from searchopt.looks import build_looks
 from searchopt.plan import AgentPlan, Plan
 from searchopt.sensor import TOL, Looks, SensorModel, covers, log_miss, log_nondetect, within
 
-from .conftest import make_problem
+from .helpers import make_problem
 
 S = SensorModel(0.75, 3.0, 0.8, period=15.0, slew_km=0.5)
 

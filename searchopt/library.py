@@ -1,6 +1,6 @@
 """Benchmark library of horizon instances with certified optima (models/README.md, "Library").
 
-``python -m searchopt.models.library [--out models/instances]`` regenerates every instance as
+``python -m searchopt.library [--out models/instances]`` regenerates every instance as
 HorizonProblem JSON plus the MILP as MPS, and ``optima.csv`` with the values of every solver.
 :func:`tiny_problem` builds the seeded random tiny instances of the tests.
 """
@@ -16,15 +16,15 @@ from pathlib import Path
 
 import numpy as np
 
-from ..belief import GridSpec
-from ..budget import Budget
-from ..config import load_scenario
-from ..graph import Graph
-from ..problem import AgentState, HorizonProblem, SensorModel
-from ..registry import get
-from ..resources import instance_dir, scenario_path
-from ..simulation import Simulator
-from ..world import snapshot
+from .belief import GridSpec
+from .budget import Budget
+from .config import load_scenario
+from .graph import Graph
+from .problem import AgentState, HorizonProblem, SensorModel
+from .registry import get
+from .resources import instance_dir, scenario_path
+from .simulation import Simulator
+from .world import snapshot
 
 
 def tiny_problem(
@@ -180,7 +180,7 @@ def solve_all(pr: HorizonProblem, budget: Budget) -> dict[str, object]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from .milp import export
+    from .models.milp import export
 
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", default=str(instance_dir()))
