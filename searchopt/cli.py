@@ -180,8 +180,9 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .simulation import simulate
 
     sc = _scenario(args)
-    at = args.snapshot_at
-    if at is not None and not (math.isfinite(at) and at >= 0):
+    # mid-mission by default, as the paper's Figure 3 (at the end the clouds are searched out)
+    at = sc.mission.duration_s / 2 if args.snapshot_at is None else args.snapshot_at
+    if not (math.isfinite(at) and at >= 0):
         raise CliError(args.scenario, "--snapshot-at", f"must be a time >= 0 s, got {at}")
     out = Path(args.out) if args.out else None
     outset = None
@@ -473,7 +474,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--snapshot-at",
         type=float,
         metavar="SECONDS",
-        help="draw snapshot.png (Figure 3) at this mission time (default: the end of the run)",
+        help="draw snapshot.png (Figure 3) at this mission time (default: mid-mission; the "
+        "end of the run if it stops earlier)",
     )
     p.set_defaults(func=cmd_simulate)
 

@@ -27,6 +27,7 @@ import numpy as np
 from .budget import Budget
 from .config import Scenario
 from .graph import Graph
+from .problem import HorizonProblem
 from .registry import PlannerPreset
 from .registry import planner as preset_named
 from .routes import along
@@ -368,7 +369,7 @@ def planning_instances(
     agents: int | None = None,
     seed: int | None = None,
     budget: Budget | None = None,
-) -> list[Any]:
+) -> list[HorizonProblem]:
     """The team HorizonProblems (all agents, no fixed looks) met at the given planning calls.
 
     Call 0 is the initial instant. Each problem is the :func:`~searchopt.world.snapshot` taken
@@ -376,7 +377,7 @@ def planning_instances(
     not change the run. The list is shorter when the run ends before the last call.
     """
     want = sorted(set(calls))
-    got: dict[int, Any] = {}
+    got: dict[int, HorizonProblem] = {}
 
     def grab(sim: Simulator, call: int) -> None:
         if call in want:
