@@ -60,6 +60,12 @@ def _exchange(a: Path, b: Path) -> bool:
     return True
 
 
+def lock_name(dest: str | Path) -> str:
+    """The abstract socket name that locks ``dest`` (listed as @NAME in /proc/net/unix)."""
+    key = hashlib.sha256(os.fsencode(os.path.realpath(dest))).hexdigest()[:32]
+    return f"searchopt-out-{key}"
+
+
 class OutputSet:
     """The files ``names`` written into ``dest`` as one set."""
 
@@ -104,10 +110,9 @@ class OutputSet:
     def _take_lock(self) -> None:
         if not hasattr(socket, "AF_UNIX"):
             return
-        key = hashlib.sha256(os.fsencode(os.path.realpath(self.dest))).hexdigest()[:32]
         s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         try:
-            s.bind(b"\0searchopt-out-" + key.encode())
+            s.bind(b"\0" + lock_name(self.dest).encode())
         except OSError as e:
             s.close()
             if e.errno == errno.EADDRINUSE:

@@ -16,12 +16,15 @@ from __future__ import annotations
 
 import heapq
 import math
+import os
+import sys
 import time
 
 import highspy
 import numpy as np
 import scipy.sparse as sp
 
+from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Master, ModelData, Row, X, Z
 
@@ -44,8 +47,29 @@ def _matrix(rows: list[Row], n: int) -> tuple[sp.csr_matrix, Array, Array]:
     return a, lo, hi
 
 
+def _new_highs() -> highspy.Highs:
+    """A Highs object; the banner its first construction prints on fd 1 goes to /dev/null
+    (stdout carries `solve --json`)."""
+    sys.stdout.flush()
+    saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(null, 1)
+        h = highspy.Highs()
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(null)
+    h.HandleUserInterrupt = True  # cancelSolve() (a signal, searchopt.interrupt) stops a run
+    return h
+
+
+def _run(h: highspy.Highs) -> None:
+    """h.run() in a worker thread so that a signal stops it (searchopt.interrupt)."""
+    interrupt.run_waiting(h.run, h.cancelSolve)
+
+
 def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
-    h = highspy.Highs()
+    h = _new_highs()
     h.setOptionValue("output_flag", False)
     h.setOptionValue("random_seed", budget.seed)
     h.setOptionValue("threads", 1)
@@ -132,7 +156,7 @@ class RouteBranching:
             nb, depth, _, fix = heap[0]
             if -nb <= inc + tol(-nb) and nb != -math.inf:
                 break  # best first: every open node is within the tolerance
-            if time.perf_counter() >= deadline:
+            if time.perf_counter() >= deadline or interrupt.requested():
                 timed_out = True
                 break
             heapq.heappop(heap)
@@ -184,6 +208,7 @@ class RouteBranching:
         if heap and heap[0][0] == -math.inf:
             bound = math.inf
         status = "time_limit" if timed_out else "optimal"
+        status = "interrupted" if interrupt.requested() else status
         return Master(status, best, None if math.isinf(bound) else bound)
 
     # ---- helpers ---------------------------------------------------------------------------
@@ -219,7 +244,7 @@ class RouteBranching:
         # the first LP from scratch by primal simplex (dual simplex degenerates on the slew
         # rows: 27 s against 1.3 s), then dual simplex warm-started from the parent's basis
         self.lp.setOptionValue("simplex_strategy", 4 if self.stats["lps"] == 0 else 1)
-        self.lp.run()
+        _run(self.lp)
         self.stats["lps"] += 1
         st = self.lp.getModelStatus()
         if st == highspy.HighsModelStatus.kOptimal:
@@ -251,7 +276,7 @@ class RouteBranching:
         _limit(self.mip, deadline)
         self.mip.setOptionValue("mip_rel_gap", rel_gap)
         self.mip.setOptionValue("mip_abs_gap", abs_gap)
-        self.mip.run()
+        _run(self.mip)
         self.stats["mips"] += 1
         st = self.mip.getModelStatus()
         info = self.mip.getInfo()
