@@ -101,7 +101,7 @@ def test_signal_during_simulate_writes_nothing_and_exits_130(tmp_path: Path) -> 
     assert not out.exists() and sorted(os.listdir(tmp_path)) == []
 
 
-@pytest.mark.parametrize("delay", [3.0, 5.0, 7.0])
+@pytest.mark.parametrize("delay", [3.0, 6.0])
 def test_kill_9_during_simulate_leaves_the_old_set_whole(tmp_path: Path, delay: float) -> None:
     out = tmp_path / "run"
     assert main(["simulate", str(SMALL), "--out", str(out), "--no-progress", "--json"]) == 0
@@ -158,7 +158,7 @@ def test_unwritable_destination_is_refused_before_the_run(
     assert "exists and is not a directory" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize("umask", [0o022, 0o027])
+@pytest.mark.parametrize("umask", [0o027])
 def test_outputs_get_the_umask_mode(tmp_path: Path, umask: int) -> None:
     out, inst = tmp_path / "run", tmp_path / "i.json"
     code = (

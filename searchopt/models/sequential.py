@@ -59,6 +59,7 @@ def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     # a heuristic for the joint problem (no joint bound): never "optimal"; agent_status says
     # whether every subproblem was proven
     status = "time_limit" if "time_limit" in statuses else "feasible"
+    status = "interrupted" if "interrupted" in statuses else status  # a signal (interrupt.py)
     return SolveResult(
         "sequential-exact",
         status,
