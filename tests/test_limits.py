@@ -138,3 +138,33 @@ def test_horizon_40_instance_is_refused_by_the_path_count(
 def test_no_limits_flag_anywhere_on_the_line(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["solve", str(BASE), "--solver", "coupled", "--no-limits", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["solver"] == "coupled"
+
+
+def test_hostile_scenario_values_through_instance(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Every number of small.toml set to 1e12, 1e-6, 1e300, 0, -1, nan, inf or 3000: `instance`
+    ends promptly with exit 2 and one line, or writes an instance our own schema accepts."""
+    lines = SMALL.read_text().splitlines()
+    n_ok = n_bad = 0
+    for i, line in enumerate(lines):
+        m = re.match(r"^(\w+)\s*=\s*([-0-9.e]+)\s*(#.*)?$", line)
+        if not m:
+            continue
+        for val in ("1e12", "1e-6", "1e300", "0", "-1", "nan", "inf", "3000"):
+            sc, out = tmp_path / f"s{i}-{val}.toml", tmp_path / "o.json"
+            sc.write_text("\n".join([*lines[:i], f"{m.group(1)} = {val}", *lines[i + 1 :]]))
+            t0 = time.perf_counter()
+            code = main(["instance", str(sc), "--out", str(out)])
+            took = time.perf_counter() - t0
+            cap = capsys.readouterr()
+            assert took < 20.0, (m.group(1), val, took)
+            if code == 2:
+                n_bad += 1
+                assert cap.err.count("\n") == 1 and cap.err.startswith(f"searchopt: error: {sc}: ")
+            else:
+                n_ok += 1
+                assert code == 0, (m.group(1), val, cap.err)
+                HorizonProblem.load(out)  # the writer's output passes the reader's schema
+                out.unlink()
+    assert n_bad > n_ok > 0
