@@ -271,7 +271,9 @@ def _check(doc: ProblemDoc, file: str | Path) -> int:
     nc = lim.n_cells(doc.grid.width_km, doc.grid.height_km, doc.grid.cell_km)
     if nc > lim.HARD_MAX_CELLS:
         raise bad(
-            "grid.cell_km", f"the grid would have {nc:.3g} cells (at most {lim.HARD_MAX_CELLS:.3g})"
+            "grid.cell_km",
+            f"a {w:g} x {h:g} km grid of {doc.grid.cell_km:g} km cells would have {nc:.3g} "
+            f"cells (at most {lim.HARD_MAX_CELLS:.3g}, even with --no-limits)",
         )
     g = doc.graph
     nv = len(g.positions)
