@@ -305,23 +305,28 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
         cand_aim.append(cen[s2, t2])
     cs = np.concatenate(cand_s)
     aims = np.concatenate(cand_aim)
-    # coverage: cells within r_fov of the aim, particles within r_fov at the slot's epoch
-    li, cj = pr.grid.cells_within(aims, s.r_fov)
-    pi, pj = _particle_pairs(pr, slot_epoch[cs], aims, s.r_fov)
-    rows, cols = [li, pi], [cj, pj]
-    rows_a, cols_a = np.concatenate(rows), np.concatenate(cols)
+    # coverage: cells within r_fov of the aim, particles within r_fov at the slot's epoch;
+    # computed once per distinct (epoch, aim) (sibling nodes and agents share many), then
+    # handed to every candidate with that epoch and aim
+    ep_c = slot_epoch[cs]
+    key = np.concatenate([ep_c[: len(si)] * pr.n_cells + ci, -1 - np.arange(len(cs) - len(si))])
+    uniq, inv = np.unique(key, return_inverse=True)
+    rep = np.zeros(len(uniq), int)
+    rep[inv] = np.arange(len(cs))  # one candidate standing for each distinct key
+    li, cj = pr.grid.cells_within(aims[rep], s.r_fov)
+    pi, pj = _particle_pairs(pr, ep_c[rep], aims[rep], s.r_fov)
+    ru, cu = np.concatenate([li, pi]), np.concatenate([cj, pj])
     w = pr.weights
+    cu = cu[np.argsort(ru * len(w) + cu)]  # by distinct key, then element (pairs are distinct)
+    cnt_u = np.bincount(ru, minlength=len(uniq))
+    start_u = np.cumsum(cnt_u) - cnt_u
     # drop tasks covering no weight, then sort by slot
-    val = np.bincount(rows_a, weights=w[cols_a], minlength=len(cs))
+    val = np.bincount(ru, weights=w[np.concatenate([cj, pj])], minlength=len(uniq))[inv]
     good = np.flatnonzero(val > 0)
     order = good[np.argsort(cs[good], kind="stable")]
-    remap = np.full(len(cs), -1)
-    remap[order] = np.arange(len(order))
-    m = remap[rows_a] >= 0
-    r_new, c_new = remap[rows_a[m]], cols_a[m]
-    o2 = np.argsort(r_new * len(w) + c_new)  # by task, then element (the pairs are distinct)
-    r_new, c_new = r_new[o2], c_new[o2]
-    cov_ptr = np.concatenate([[0], np.cumsum(np.bincount(r_new, minlength=len(order)))])
+    cnt = cnt_u[inv[order]]
+    cov_ptr = np.concatenate([[0], np.cumsum(cnt)])
+    c_new = cu[np.arange(int(cov_ptr[-1])) + np.repeat(start_u[inv[order]] - cov_ptr[:-1], cnt)]
     slot_ptr = np.concatenate([[0], np.cumsum(np.bincount(cs[order], minlength=len(se)))])
     pd = s.p_d(slot_uav[cs[order]], aims[order])
     return LookTable(
