@@ -8,7 +8,9 @@
    repeats. The split is reported so that it is clear what dominates.
 2. `simulate` of a one-hour mission, 4 agents, coupled, no stop at detection: wall time of
    Simulator construction + run (after imports), median over seeds.
-Fixed seeds; the machine is recorded in the output.
+Wall time and the process's CPU time are both recorded (``*_cpu``): the code is single-threaded,
+so on a shared, loaded machine the CPU time is the steadier measure of the work itself. Fixed
+seeds; the machine and its load average are recorded in the output.
 """
 
 from __future__ import annotations
@@ -32,6 +34,10 @@ from searchopt.world import snapshot
 SCENARIO = scenario_path("paper")
 
 
+def _clock() -> tuple[float, float]:
+    return time.perf_counter(), time.process_time()
+
+
 def replan_times(seeds: int, every: int = 6) -> dict:
     sc = load_scenario(SCENARIO)
     rows: dict[str, list[dict[str, float]]] = {"coupled": [], "decoupled": []}
@@ -42,25 +48,25 @@ def replan_times(seeds: int, every: int = 6) -> dict:
             if k % every == 0:
                 for name in rows:
                     for _ in range(3):
-                        t0 = time.perf_counter()
+                        c0 = _clock()
                         sim.world.regenerate_graph()
-                        t1 = time.perf_counter()
+                        c1 = _clock()
                         pr = snapshot(sim.world, fixed=False)
                         _ = pr.trees, pr.weights
-                        t2 = time.perf_counter()
+                        c2 = _clock()
                         lt = build_looks(pr) if name == "coupled" else None
-                        t3 = time.perf_counter()
+                        c3 = _clock()
                         plan_gbmps(pr, name, lt)
-                        t4 = time.perf_counter()
-                        rows[name].append(
-                            {
-                                "graph_ms": 1e3 * (t1 - t0),
-                                "problem_ms": 1e3 * (t2 - t1),
-                                "looks_ms": 1e3 * (t3 - t2),
-                                "plan_ms": 1e3 * (t4 - t3),
-                                "total_ms": 1e3 * (t4 - t0),
-                            }
-                        )
+                        c4 = _clock()
+                        row = {}
+                        for i, part in enumerate(("graph", "problem", "looks", "plan")):
+                            a, b = (c0, c1, c2, c3)[i], (c1, c2, c3, c4)[i]
+                            row[f"{part}_ms"] = 1e3 * (b[0] - a[0])
+                            row[f"{part}_ms_cpu"] = 1e3 * (b[1] - a[1])
+                        row["total_ms"] = 1e3 * (c4[0] - c0[0])
+                        row["total_ms_cpu"] = 1e3 * (c4[1] - c0[1])
+                        row["planner_ms_cpu"] = 1e3 * (c4[1] - c2[1])
+                        rows[name].append(row)
             done = sim.step()
             k += 1
     return {
@@ -73,13 +79,21 @@ def mission_times(seeds: int) -> dict:
     sc = load_scenario(SCENARIO).with_overrides(
         mission={"after_detection": "search", "duration_s": 3600.0}
     )
-    walls, replans = [], []
+    walls, cpus, replans = [], [], []
     for seed in range(seeds):
-        t0 = time.perf_counter()
+        t0, c0 = _clock()
         res = simulate(sc, planner="coupled", agents=4, seed=seed)
-        walls.append(time.perf_counter() - t0)
+        t1, c1 = _clock()
+        walls.append(t1 - t0)
+        cpus.append(c1 - c0)
         replans.append(res.replans)
-    return {"wall_s_median": float(np.median(walls)), "wall_s": walls, "replans": replans}
+    return {
+        "wall_s_median": float(np.median(walls)),
+        "cpu_s_median": float(np.median(cpus)),
+        "wall_s": walls,
+        "cpu_s": cpus,
+        "replans": replans,
+    }
 
 
 def main() -> None:
@@ -92,10 +106,13 @@ def main() -> None:
             "platform": platform.platform(),
             "cpus": os.cpu_count(),
             "python": platform.python_version(),
+            "load_average_at_start": os.getloadavg(),
+            "note": "shared machine: other engineers' jobs ran at the same time",
         },
         "replan_4_agents": replan_times(a.seeds),
         "mission_1h_4_agents_coupled": mission_times(a.seeds),
     }
+    res["machine"]["load_average_at_end"] = os.getloadavg()
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(res, indent=1))
     print(json.dumps(res, indent=1))

@@ -263,6 +263,32 @@ def _particle_pairs(
     return i[keep], pr.n_cells + live[j[keep]]
 
 
+def _all_slots(pr: HorizonProblem) -> tuple[Array, Array, Array, Array, Array]:
+    """Every slot of every node of every agent: (agent, node, epoch, UAV position), and the
+    pointer from each node (numbered agent by agent) to its run of slots."""
+    sa: list[int] = []
+    sn: list[int] = []
+    se: list[int] = []
+    su: list[Array] = [np.zeros((0, 2))]
+    sizes = []
+    for a in range(pr.n_agents):
+        for n, node in enumerate(pr.nodes(a)):
+            k = len(node.epochs)
+            se.extend(node.epochs)
+            su.append(np.asarray(node.uav[:k], float).reshape(-1, 2))
+            sa.extend([a] * k)
+            sn.extend([n] * k)
+            sizes.append(k)
+    node_ptr = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    return (
+        np.asarray(sa, int),
+        np.asarray(sn, int),
+        np.asarray(se, int),
+        np.concatenate(su),
+        node_ptr,
+    )
+
+
 def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None) -> LookTable:
     """Enumerate slots and candidate tasks, and compute their coverage.
 
@@ -271,26 +297,26 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     """
     if pr.required_epochs > pr.n_epochs:
         raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
-    sa: list[int] = []
-    sn: list[int] = []
-    se: list[int] = []
-    su: list[list[float]] = []
+    all_a, all_n, all_e, all_u, node_ptr = _cached(pr, "slots", lambda: _all_slots(pr))
+    take = np.ones(len(all_e), bool)
+    if only is not None:
+        # the slots of the listed nodes only: a node's slots are one run of the full list
+        node_id = np.full(len(node_ptr) - 1, False)
+        first = np.concatenate([[0], np.cumsum([len(pr.nodes(a)) for a in range(pr.n_agents)])])
+        for a, ns in only.items():
+            node_id[first[a] + np.asarray(list(ns), int)] = True
+        take = np.repeat(node_id, np.diff(node_ptr))
+    sa, sn, slot_epoch, slot_uav = all_a[take], all_n[take], all_e[take], all_u[take]
+    se = slot_epoch
+    ptr = np.concatenate([[0], np.cumsum(take)])[node_ptr]  # node -> first kept slot
     node_slots = []
+    g = 0
     for a in range(pr.n_agents):
-        nodes = pr.nodes(a)
         per_node = []
-        for n, node in enumerate(nodes):
-            ep = np.asarray(node.epochs, int)
-            if only is not None and n not in only.get(a, ()):
-                ep = ep[:0]
-            per_node.append(np.arange(len(se), len(se) + len(ep)))
-            se.extend(ep.tolist())
-            su.extend(node.uav[: len(ep)].tolist())
-            sa.extend([a] * len(ep))
-            sn.extend([n] * len(ep))
+        for _ in pr.nodes(a):
+            per_node.append(np.arange(ptr[g], ptr[g + 1]))
+            g += 1
         node_slots.append(tuple(per_node))
-    slot_epoch = np.asarray(se, int)
-    slot_uav = np.asarray(su, float).reshape(-1, 2)
     s = pr.sensor
     # candidate aims: cell centres inside the FOR, and cloud centres inside the FOR
     si, ci = pr.grid.cells_within(slot_uav, s.r_for)
@@ -331,8 +357,8 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     pd = s.p_d(slot_uav[cs[order]], aims[order])
     return LookTable(
         pr,
-        np.asarray(sa, int),
-        np.asarray(sn, int),
+        sa,
+        sn,
         slot_epoch,
         slot_uav,
         slot_ptr,
