@@ -1,8 +1,14 @@
-"""Exact-solver benchmark: milp vs cpsat build/solve times (median of 3) on the paper instance.
+"""Exact-solver benchmark: the MILP (route branching), the plain Pyomo/HiGHS MIP of the same
+model and CP-SAT, wall times (median of ``--repeat``) on the library instances.
 
-    python benchmarks/bench_exact.py [--repeat 3] [--library]
+    python benchmarks/bench_exact.py [--repeat 1] [--time-limit 60] [--only NAME ..]
+                                     [--backends milp milp-pyomo cpsat]
 
-Writes benchmarks/results/exact.json with the machine (platform, cpu count) noted.
+The instances are the saved library files ``models/instances/*.json`` (the problems whose optima
+``optima.csv`` certifies). ``milp-pyomo`` is the model as one MIP through Pyomo's APPSI HiGHS
+(the solve path before route branching, kept for any Pyomo solver). Writes
+``benchmarks/results/exact.json`` with the machine and its load average: on a shared machine the
+times are inflated, compare the backends within one run.
 """
 
 from __future__ import annotations
@@ -13,19 +19,27 @@ import os
 import platform
 import statistics
 from pathlib import Path
+from typing import Any
 
 from searchopt.library import instances, paper_problem
 from searchopt.models import cpsat, milp
 from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget
 
-OUT = Path(__file__).resolve().parent / "results" / "exact.json"
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "benchmarks" / "results" / "exact.json"
+INST = ROOT / "models" / "instances"
+BACKENDS: dict[str, Any] = {
+    "milp": milp.solve,
+    "milp-pyomo": milp.solve_with,
+    "cpsat": cpsat.solve,
+}
 
 
-def bench(pr: HorizonProblem, repeat: int, limit: float) -> dict[str, object]:
-    row: dict[str, object] = {}
-    for name, mod in (("milp", milp), ("cpsat", cpsat)):
-        runs = [mod.solve(pr, Budget(time_limit=limit)) for _ in range(repeat)]
+def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) -> dict[str, Any]:
+    row: dict[str, Any] = {}
+    for name in backends:
+        runs = [BACKENDS[name](pr, budget) for _ in range(repeat)]
         row[name] = {
             "status": [r.status for r in runs],
             "objective": runs[-1].objective,
@@ -34,35 +48,45 @@ def bench(pr: HorizonProblem, repeat: int, limit: float) -> dict[str, object]:
             "solve_s": statistics.median(r.solve_s for r in runs),
             "wall_s": statistics.median(r.wall_s for r in runs),
         }
-    m, c = row["milp"], row["cpsat"]
-    row["cpsat_over_milp"] = c["wall_s"] / max(m["wall_s"], 1e-9)  # type: ignore[index]
+    if "milp" in row and "cpsat" in row:
+        row["cpsat_over_milp"] = row["cpsat"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
+    if "milp" in row and "milp-pyomo" in row:
+        row["pyomo_over_milp"] = row["milp-pyomo"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     return row
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--time-limit", type=float, default=60.0)
-    ap.add_argument("--library", action="store_true", help="also every library instance")
+    ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument("--backends", nargs="*", default=list(BACKENDS), choices=list(BACKENDS))
+    ap.add_argument("--threads", type=int, default=None)
+    ap.add_argument("--options", default="{}", help="backend options as JSON (Budget.options)")
+    ap.add_argument("--out", default=str(OUT))
     a = ap.parse_args()
-    res: dict[str, object] = {
+    budget = Budget(time_limit=a.time_limit, threads=a.threads, options=json.loads(a.options))
+    res: dict[str, Any] = {
         "machine": {
             "platform": platform.platform(),
             "python": platform.python_version(),
             "cpu_count": os.cpu_count(),
-        }
+            "load_avg_start": os.getloadavg(),
+        },
+        "time_limit_s": a.time_limit,
+        "repeat": a.repeat,
+        "threads": a.threads,
+        "options": budget.options,
     }
-    cases = {
-        "paper-4a-h3-noslew": lambda: paper_problem(agents=4),
-        "paper-4a-h3-slew3": lambda: paper_problem(slew=3.0, agents=4),
-    }
-    if a.library:
-        cases.update(instances())
-    for name, build in cases.items():
-        res[name] = bench(build(), a.repeat, a.time_limit)
-        print(name, json.dumps(res[name]), flush=True)
-    OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps(res, indent=1), encoding="utf-8")
+    for path in sorted(INST.glob("*.json")):
+        if a.only and path.stem not in a.only:
+            continue
+        res[path.stem] = bench(HorizonProblem.load(path), a.repeat, budget, a.backends)
+        print(path.stem, json.dumps(res[path.stem]), flush=True)
+    res["machine"]["load_avg_end"] = os.getloadavg()
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(res, indent=1), encoding="utf-8")
 
 
 if __name__ == "__main__":

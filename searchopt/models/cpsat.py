@@ -112,8 +112,8 @@ class CpsatBackend:
         # (its bound is tight once the routes are fixed) and, on two workers, the route-first
         # fixed search beside an LP worker instead of the default portfolio
         p.linearization_level = 2
-        if p.num_workers == 2:
-            p.subsolvers.extend(["fixed", "max_lp"])
+        if p.num_workers == 2 and "subsolvers" not in self.budget.options:
+            p.subsolvers.extend(["fixed", "max_lp"])  # options {"subsolvers": []}: the default
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
         p.random_seed = self.budget.seed
