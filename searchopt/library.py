@@ -186,6 +186,9 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--out", default=str(instance_dir()))
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="*", default=None)
+    ap.add_argument(
+        "--threads", type=int, default=None, help="CP-SAT workers (default: one per core)"
+    )
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -196,15 +199,21 @@ def main(argv: list[str] | None = None) -> None:
         t0 = time.perf_counter()
         pr = build()
         pr.save(out / f"{name}.json")
-        row = {"instance": name, **solve_all(pr, Budget(time_limit=args.time_limit))}
+        budget = Budget(time_limit=args.time_limit, threads=args.threads)
+        row = {"instance": name, **solve_all(pr, budget)}
         lam = float(row["optimal"]) if pr.objective == "rate" else None  # type: ignore[arg-type]
         export(pr, out / f"{name}.mps", lam=lam)
         rows.append(row)
         print(f"{name}: {row} ({time.perf_counter() - t0:.1f} s)", flush=True)
+    old: dict[str, dict[str, object]] = {}
+    if args.only and (out / "optima.csv").exists():  # keep the rows not solved again
+        with open(out / "optima.csv", encoding="utf-8") as f:
+            old = {str(r["instance"]): dict(r) for r in csv.DictReader(f)}
+    old.update({str(r["instance"]): r for r in rows})
     with open(out / "optima.csv", "w", newline="", encoding="utf-8") as f:
         wr = csv.DictWriter(f, fieldnames=FIELDS)
         wr.writeheader()
-        wr.writerows(rows)
+        wr.writerows(old[n] for n in instances() if n in old)
 
 
 if __name__ == "__main__":
