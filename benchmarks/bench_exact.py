@@ -21,7 +21,6 @@ import statistics
 from pathlib import Path
 from typing import Any
 
-from searchopt.library import instances, paper_problem
 from searchopt.models import cpsat, milp
 from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget

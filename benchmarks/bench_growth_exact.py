@@ -28,11 +28,11 @@ from typing import Any
 import numpy as np
 
 from searchopt.budget import Budget
+from searchopt.library import scenario_problem
 from searchopt.looks import build_looks
 from searchopt.models import cpsat, milp
 from searchopt.models.common import build_model
 from searchopt.models.cpsat import CpsatBackend
-from searchopt.models.library import scenario_problem
 from searchopt.models.routebb import RouteBranching
 from searchopt.problem import HorizonProblem
 
