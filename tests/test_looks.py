@@ -1,0 +1,64 @@
+"""The look table against an independent loop over the geometry (coverage, candidates)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from searchopt import looks
+from searchopt.looks import build_looks
+
+from .helpers import make_problem, ref_covered
+
+
+def _check_coverage(pr):
+    lt = build_looks(pr)
+    for c in range(lt.n_cands):
+        e = int(lt.slot_epoch[lt.cand_slot[c]])
+        want = set(ref_covered(pr, e, tuple(lt.cand_aim[c])))
+        assert set(lt.covered(c).tolist()) == want
+        assert np.all(np.diff(lt.covered(c)) > 0)  # sorted by element, no repeats
+    return lt
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_coverage_matches_loops_slow_particles(seed):
+    # particles that drift little: indexed once by the box of their predicted track
+    pr = make_problem(seed, n_agents=3, n_particles=40, scale=1.5)
+    slow = pr.part_pos[:1] + 0.05 * (pr.part_pos - pr.part_pos[:1])
+    pr = replace(pr, part_pos=slow)
+    lt = _check_coverage(pr)
+    assert lt.n_cands > 0 and len(lt.cov_el) > 0
+    assert looks._cached(pr, "particles-0.75", lambda: None)[1]  # the track-box index was used
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_coverage_matches_loops_fast_particles(seed):
+    # particles that jump across the region between epochs: indexed per epoch instead
+    pr = make_problem(seed, n_agents=2, n_particles=30, scale=1.5)
+    rng = np.random.default_rng(seed)
+    pos = rng.random(pr.part_pos.shape) * [pr.grid.width, pr.grid.height]
+    pr = replace(pr, part_pos=pos)
+    _check_coverage(pr)
+    assert not looks._cached(pr, "particles-0.75", lambda: None)[1]  # per-epoch index
+
+
+def test_partial_table_is_the_full_table_on_its_nodes():
+    pr = make_problem(5, n_agents=3, n_particles=20, scale=1.5)
+    full = build_looks(pr)
+    for a in range(pr.n_agents):
+        r = len(pr.routes(a)) - 1
+        part = build_looks(pr, {a: pr.routes(a)[r].nodes})
+        fs, ps = full.route_slots(a, r), part.route_slots(a, r)
+        assert len(ps) == len(fs)
+        assert part.slot_epoch[ps].tolist() == full.slot_epoch[fs].tolist()
+        for s_f, s_p in zip(fs, ps, strict=True):
+            lo_f, hi_f = full.slot_ptr[s_f], full.slot_ptr[s_f + 1]
+            lo_p, hi_p = part.slot_ptr[s_p], part.slot_ptr[s_p + 1]
+            np.testing.assert_array_equal(full.cand_aim[lo_f:hi_f], part.cand_aim[lo_p:hi_p])
+            for cf, cp in zip(range(lo_f, hi_f), range(lo_p, hi_p), strict=True):
+                np.testing.assert_array_equal(full.covered(cf), part.covered(cp))
+        # the other agents' nodes get no slots
+        assert all(len(part.route_slots(b, 0)) == 0 for b in range(pr.n_agents) if b != a)
