@@ -91,6 +91,7 @@ SCENARIO_CASES = [
     ({"sensor__period_s": "1e-6"}, "mission.duration_s", "epochs"),
     ({"region__width_km": "3000.0", "region__height_km": "3000.0"}, "region", "cells"),
     ({"sensor__fov_diameter_km": "0.005"}, "sensor.fov_diameter_km", "cells"),
+    ({"planner__horizon": "40"}, "planner.horizon", "less than or equal to 6"),
 ]
 
 
