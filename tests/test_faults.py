@@ -32,6 +32,16 @@ SMALL = ROOT / "experiments" / "scenarios" / "small.toml"
 STOP_S = 4.0  # the issue's 2 s, with slack for a loaded shared machine
 
 
+@pytest.fixture(scope="module")
+def long_mission(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The paper scenario flown for ten hours: a mission that is surely still running."""
+    f = tmp_path_factory.mktemp("scenario") / "long.toml"
+    text = PAPER.read_text()
+    assert "duration_s = 3600.0" in text
+    f.write_text(text.replace("duration_s = 3600.0", "duration_s = 36000.0"))
+    return f
+
+
 def _env(**extra: str) -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT)
@@ -87,9 +97,11 @@ def test_signal_during_solve_returns_the_incumbent_and_exits_130(
     assert not list(tmp_path.glob(".plan.json*"))
 
 
-def test_signal_during_simulate_writes_nothing_and_exits_130(tmp_path: Path) -> None:
-    out = tmp_path / "run"
-    p = _start(["simulate", str(PAPER), "--out", str(out), "--no-progress"])
+def test_signal_during_simulate_writes_nothing_and_exits_130(
+    tmp_path: Path, long_mission: Path
+) -> None:
+    out, sc = tmp_path / "run", long_mission
+    p = _start(["simulate", str(sc), "--out", str(out), "--no-progress"])
     time.sleep(6.0)  # imports and the first replans: the mission is under way
     assert p.poll() is None
     t0 = time.monotonic()
@@ -102,26 +114,29 @@ def test_signal_during_simulate_writes_nothing_and_exits_130(tmp_path: Path) -> 
 
 
 @pytest.mark.parametrize("delay", [3.0, 6.0])
-def test_kill_9_during_simulate_leaves_the_old_set_whole(tmp_path: Path, delay: float) -> None:
+def test_kill_9_during_simulate_leaves_the_old_set_whole(
+    tmp_path: Path, long_mission: Path, delay: float
+) -> None:
     out = tmp_path / "run"
     assert main(["simulate", str(SMALL), "--out", str(out), "--no-progress", "--json"]) == 0
     before = {f.name: f.read_bytes() for f in out.iterdir()}
     assert set(before) == {"metrics.json", "snapshot.png", "cdp.png"}
-    p = _start(["simulate", str(PAPER), "--out", str(out), "--no-progress", "--json"])
+    sc = long_mission
+    p = _start(["simulate", str(sc), "--out", str(out), "--no-progress", "--json"])
     time.sleep(delay)
     p.kill()
     p.communicate(timeout=30)
-    # killed during the mission (the paper scenario runs far longer than `delay`): the earlier
-    # set is untouched, and nothing else was left beside it
+    # killed during the (ten-hour) mission: the earlier set is untouched, nothing left beside it
     assert {f.name: f.read_bytes() for f in out.iterdir()} == before
     assert sorted(os.listdir(tmp_path)) == ["run"]
 
 
 def test_second_run_into_a_directory_in_use_is_refused(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, long_mission: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "run"
-    p = _start(["simulate", str(PAPER), "--out", str(out), "--no-progress", "--json"])
+    sc = long_mission
+    p = _start(["simulate", str(sc), "--out", str(out), "--no-progress", "--json"])
     try:
         t0 = time.monotonic()
         while f"@{lock_name(out)}" not in Path("/proc/net/unix").read_text():
