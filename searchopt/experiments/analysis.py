@@ -346,12 +346,14 @@ def gap_sections(tables: dict[str, pd.DataFrame]) -> list[Section]:
     rows = []
     for h in heur:
         g = (gf["ref"] - gf[f"obj:{h}"]) / gf["ref"]
+        proven_stats = _summ(g[gf["proven"]])
+        proven_stats.pop("n")
         rows.append(
             {
                 "heuristic": h,
                 "instances": int(g.notna().sum()),
                 "proven": int(gf["proven"][g.notna()].sum()),
-                **_summ(g[gf["proven"]]),
+                **proven_stats,
                 "mean gap to bound (unproven)": _summ(g[~gf["proven"]])["mean"],
             }
         )
