@@ -8,6 +8,7 @@ import random
 import re
 import shutil
 import signal
+import sqlite3
 import subprocess
 import sys
 import time
@@ -54,6 +55,18 @@ def rows(store: Path) -> dict[str, pd.DataFrame]:
     return out
 
 
+def n_done(store: Path) -> int:
+    """Tasks stored as done, read without writing (0 while the store does not exist yet)."""
+    try:
+        con = sqlite3.connect(f"file:{store}?mode=ro", uri=True)
+        try:
+            return int(con.execute("SELECT COUNT(*) FROM tasks WHERE status='done'").fetchone()[0])
+        finally:
+            con.close()
+    except sqlite3.Error:
+        return 0
+
+
 def assert_same_rows(a: Path, b: Path) -> None:
     ra, rb = rows(a), rows(b)
     assert set(ra) == set(rb)
@@ -78,19 +91,23 @@ def test_kill_9_at_random_moments_then_resume_gives_the_uninterrupted_rows(tmp_p
     for _ in range(5):
         p = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)  # fmt: skip
-        time.sleep(rng.uniform(1.5, 3.0))
+        # kill at a random moment after this attempt has stored something (load-independent)
+        start = n_done(store)
+        t_end = time.time() + 120
+        while n_done(store) <= start and time.time() < t_end and p.poll() is None:
+            time.sleep(0.05)
+        time.sleep(rng.uniform(0.0, 1.0))
         os.killpg(p.pid, signal.SIGKILL)
         p.wait()
-        if store.exists():
-            d = load(store)
-            done = set(d["tasks"].loc[d["tasks"]["status"] == "done", "id"])
-            done_counts.append(len(done))
-            for name in ("mission", "cdp", "replans", "trajectories"):
-                if name in d:  # rows only for finished tasks, each task's rows complete
-                    assert set(d[name]["task_id"]) <= done
-            if "mission" in d:
-                assert d["mission"]["task_id"].is_unique
-                assert set(d["mission"]["task_id"]) == done
+        d = load(store)
+        done = set(d["tasks"].loc[d["tasks"]["status"] == "done", "id"])
+        done_counts.append(len(done))
+        for name in ("mission", "cdp", "replans", "trajectories"):
+            if name in d:  # rows only for finished tasks, each task's rows complete
+                assert set(d[name]["task_id"]) <= done
+        assert d["mission"]["task_id"].is_unique
+        assert set(d["mission"]["task_id"]) == done
+        assert (d["cdp"].groupby("task_id").size() == 81).all()  # 1200 s / 15 s + 1, never torn
     mid = [n for n in done_counts if 0 < n < 40]
     assert len(mid) >= 3 and done_counts == sorted(done_counts), done_counts
     out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300)
