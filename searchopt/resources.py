@@ -1,8 +1,8 @@
 """The shipped scenarios and instances, found through package data (``importlib.resources``).
 
-A built wheel carries ``searchopt/data/scenarios`` (``experiments/scenarios`` in the source tree is
-a link to it). The instance library (``models/instances``) is read from the package when it is
-shipped there and from the source tree otherwise.
+A built wheel carries ``searchopt/data/scenarios`` and the instance library's JSON files and
+``optima.csv`` (``searchopt/data/instances``); in the source tree ``experiments/scenarios`` and
+``models/instances`` are links to them.
 
 >>> import searchopt as so
 >>> so.scenario_path("paper").name

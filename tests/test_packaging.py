@@ -20,7 +20,13 @@ def test_wheel_ships_data_and_runs_outside_the_tree(tmp_path: Path) -> None:
     )
     (whl,) = wheels.glob("searchopt-*.whl")
     names = set(zipfile.ZipFile(whl).namelist())
-    assert {"searchopt/py.typed", "searchopt/data/scenarios/paper.toml"} <= names
+    assert {
+        "searchopt/py.typed",
+        "searchopt/data/scenarios/paper.toml",
+        "searchopt/data/instances/paper-4a-h3-rate.json",
+        "searchopt/data/instances/optima.csv",
+    } <= names
+    assert not any(n.endswith(".mps") for n in names)  # the MPS exports stay in the tree
     site = tmp_path / "site"
     subprocess.run(
         [
@@ -39,7 +45,9 @@ def test_wheel_ships_data_and_runs_outside_the_tree(tmp_path: Path) -> None:
     )
     code = (
         "import searchopt as so, sys; sc = so.load_scenario(so.scenario_path('paper')); "
-        "assert so.__file__.startswith(sys.argv[1]), so.__file__; print(sc.uav.agents)"
+        "assert so.__file__.startswith(sys.argv[1]), so.__file__; "
+        "p = so.HorizonProblem.load(so.instance_path('tiny-1a-h1-reward')); "
+        "print(sc.uav.agents, p.n_agents)"
     )
     out = subprocess.run(
         [sys.executable, "-c", code, str(site)],
@@ -49,4 +57,4 @@ def test_wheel_ships_data_and_runs_outside_the_tree(tmp_path: Path) -> None:
         text=True,
         env={"PYTHONPATH": str(site), "PATH": "/usr/bin:/bin"},
     )
-    assert out.stdout.strip() == "4"
+    assert out.stdout.strip() == "4 1"

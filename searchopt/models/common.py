@@ -21,8 +21,9 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, TypeVar
 
 import numpy as np
 
@@ -429,9 +430,32 @@ class Backend(Protocol):
     ) -> Master: ...
 
 
+B = TypeVar("B", bound=Backend)
+
+
 def warm_start(problem: HorizonProblem, lt: LookTable) -> Plan:
     """The coupled GBMPS plan (the hint of every exact backend)."""
     return plan_gbmps(problem, "coupled", lt)
+
+
+def solve_exact(
+    problem: HorizonProblem,
+    budget: Budget,
+    name: str,
+    make_backend: Callable[[ModelData, Plan], B],
+) -> tuple[SolveResult, B]:
+    """The exact solving chain, written once: look table (2.4), the coupled plan as warm start,
+    the joint model, the backend ``make_backend(model, start)``, then :func:`optimise`.
+
+    The build time reported is everything before the loop; the backend is returned too, for the
+    caller's own ``info`` (CP-SAT's scale, the branching statistics).
+    """
+    t0 = time.perf_counter()
+    lt = build_looks(problem)
+    start = warm_start(problem, lt)
+    md = build_model(problem, lt)
+    backend = make_backend(md, start)
+    return optimise(md, backend, budget, name, time.perf_counter() - t0, start), backend
 
 
 def master_gaps(md: ModelData, budget: Budget, lam: float) -> tuple[float, float]:

@@ -16,17 +16,15 @@ from __future__ import annotations
 
 import math
 import os
-import time
 
 import numpy as np
 from ortools.sat.python import cp_model
 
 from .. import interrupt
 from ..budget import Budget
-from ..looks import build_looks
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Master, ModelData, Row, T, build_model, optimise, warm_start
+from .common import Master, ModelData, Row, T, solve_exact
 
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
@@ -143,10 +141,7 @@ class CpsatBackend:
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
     """Registry entry: the joint model in CP-SAT with the coupled plan as hint."""
-    t0 = time.perf_counter()
-    lt = build_looks(problem)
-    start = warm_start(problem, lt)
-    md = build_model(problem, lt)
-    backend = CpsatBackend(md, budget, md.encode(start))
-    res = optimise(md, backend, budget, "cpsat", time.perf_counter() - t0, start)
+    res, backend = solve_exact(
+        problem, budget, "cpsat", lambda md, start: CpsatBackend(md, budget, md.encode(start))
+    )
     return res.with_info(scale=backend.S, rounding_error_bound=backend.err / backend.S)

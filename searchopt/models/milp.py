@@ -26,7 +26,7 @@ from ..evaluate import evaluate
 from ..looks import build_looks
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Backend, Master, ModelData, Row, X, Z, build_model, optimise, warm_start
+from .common import Master, ModelData, Row, X, Z, build_model, solve_exact, warm_start
 from .routebb import RouteBranching
 
 Array = np.ndarray
@@ -253,25 +253,15 @@ def solve_with(
             0.0,
             {"reason": f"solver {solver_name} is not available"},
         )
-    t0 = time.perf_counter()
-    lt = build_looks(problem)
-    start = warm_start(problem, lt)
-    md = build_model(problem, lt)
-    backend: Backend = PyomoBackend(md, budget, solver_name)
-    build_s = time.perf_counter() - t0
-    return optimise(md, backend, budget, name, build_s, start).with_info(backend=solver_name)
+    res, _ = solve_exact(problem, budget, name, lambda md, _: PyomoBackend(md, budget, solver_name))
+    return res.with_info(backend=solver_name)
 
 
 def solve(problem: HorizonProblem, budget: Budget, name: str = "milp") -> SolveResult:
     """Registry entry: the joint MILP, solved by HiGHS with branching on the agents' routes
     (:mod:`searchopt.models.routebb`; README "Route branching"). :func:`solve_with` runs the
     same model as one Pyomo MIP with any solver."""
-    t0 = time.perf_counter()
-    lt = build_looks(problem)
-    start = warm_start(problem, lt)
-    md = build_model(problem, lt)
-    backend = RouteBranching(md, budget)
-    res = optimise(md, backend, budget, name, time.perf_counter() - t0, start)
+    res, backend = solve_exact(problem, budget, name, lambda md, _: RouteBranching(md, budget))
     return res.with_info(backend="highs-route-branching", **backend.stats)
 
 
