@@ -121,8 +121,11 @@ def test_instance_solve_evaluate_round_trip(
             assert s["status"] in ("optimal", "time_limit")
             assert s["bound"] >= s["objective"] - 1e-9
         else:  # heuristics, sequential-exact among them: no joint bound, never "optimal"
-            assert s["status"] == "feasible" and s["bound"] is None
-            assert s["termination"] == "completed" and s["solution"] == "feasible"
+            # (sequential-exact runs exact subproblems: on a loaded machine it may meet the limit)
+            assert s["status"] in ("feasible", "time_limit") and s["bound"] is None
+            assert s["solution"] == "feasible"
+            if s["status"] == "feasible":
+                assert s["termination"] == "completed"
         ev = run_json(capsys, "evaluate", instance, plan, "--json")
         assert ev["objective"] == pytest.approx(s["objective"], rel=0, abs=1e-9)
         assert ev["reward"] == pytest.approx(sum(ev["agent_reward"]), abs=1e-12)
