@@ -88,10 +88,9 @@ def check_plan(problem: HorizonProblem, plan: Plan) -> list[Violation]:
                 )
             )
             continue
-        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
+        k, q = ap.looks()
         if len(k) == 0:
             continue
-        q = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
         e = route.epochs[k]
         bad_for = ~s.in_for(route.uav[k], q)
         bad_region = ~np.all((q >= -TOL) & (q <= np.array([width, height]) + TOL), axis=1)
@@ -116,8 +115,7 @@ def plan_looks(problem: HorizonProblem, plan: Plan) -> list[Looks]:
     out = []
     for a, ap in enumerate(plan.agents):
         route = problem.route_for(a, ap.path)
-        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
-        aims = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
+        k, aims = ap.looks()
         pd = problem.sensor.p_d(route.uav[k], aims) if len(k) else np.zeros(0)
         out.append(Looks(route.epochs[k], aims, pd))
     return out
@@ -188,10 +186,9 @@ def off_candidate(problem: HorizonProblem, plan: Plan) -> tuple[tuple[int, int],
     clouds = problem.cloud_centres
     out: list[tuple[int, int]] = []
     for a, ap in enumerate(plan.agents):
-        k = np.array([j for j, q in enumerate(ap.aims) if q is not None], dtype=int)
+        k, q = ap.looks()
         if len(k) == 0:
             continue
-        q = np.array([ap.aims[j] for j in k], float).reshape(-1, 2)
         ix = np.clip(np.floor(q[:, 0] / g.dx).astype(int), 0, g.nx - 1)
         iy = np.clip(np.floor(q[:, 1] / g.dy).astype(int), 0, g.ny - 1)
         cell = np.column_stack([(ix + 0.5) * g.dx, (iy + 0.5) * g.dy])

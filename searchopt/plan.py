@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 FORMAT_VERSION = 1
 Aim = tuple[float, float] | None
 
@@ -17,6 +19,11 @@ class AgentPlan:
 
     path: tuple[int, ...]
     aims: tuple[Aim, ...]
+
+    def looks(self) -> tuple[np.ndarray, np.ndarray]:
+        """Route-epoch indices of the non-idle aims (L,) and the aims themselves (L, 2)."""
+        k = np.array([j for j, q in enumerate(self.aims) if q is not None], dtype=int)
+        return k, np.array([self.aims[j] for j in k], float).reshape(-1, 2)
 
 
 @dataclass(frozen=True)
