@@ -185,6 +185,8 @@ class Simulator:
             ag.route_uav = pr.route_for(i, ap.path).uav
             ag.route_v = list(ag.committed) + list(ap.path[1:])
             ag.route_pts = np.array([ag.position] + [w.graph.positions[v] for v in ag.route_v])
+            seg = np.linalg.norm(np.diff(ag.route_pts, axis=0), axis=1)
+            ag.route_cum = np.concatenate([[0.0], np.cumsum(seg)])  # once per plan, not per period
             ag.flown = 0.0
         self.replan_ms.append(1e3 * (time.perf_counter() - t0))
         self.calls += 1
@@ -243,10 +245,8 @@ class Simulator:
     def _advance(self, ag: Agent) -> bool:
         """Fly one period along the route; on reaching a waypoint commit the next one (3.1.4)."""
         ag.flown += self.sc.uav.speed_km_s * self.world.sensor.period
-        seg = np.linalg.norm(np.diff(ag.route_pts, axis=0), axis=1)
-        cum = np.concatenate([[0.0], np.cumsum(seg)])
         ag.position = along(ag.route_pts, np.array([ag.flown]))[0]
-        passed = int(np.searchsorted(cum[1:], ag.flown + 1e-9, side="right"))
+        passed = int(np.searchsorted(ag.route_cum[1:], ag.flown + 1e-9, side="right"))
         ahead = ag.route_v[passed:]
         if passed == 0:
             return False
@@ -324,7 +324,7 @@ class Simulator:
         if len(pts) < 2 or ag.plan is None:
             way = w.graph.positions[list(ag.committed)]
             return np.asarray(way, float).reshape(-1, 2), np.zeros((0, 2))
-        cum = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(pts, axis=0), axis=1))])
+        cum = ag.route_cum
         nxt = min(int(np.searchsorted(cum, ag.flown + 1e-9, side="right")), len(pts) - 1)
         step = self.sc.uav.speed_km_s * w.sensor.period
         j0 = max(w.k - ag.plan_k, 0)
