@@ -7,12 +7,15 @@ rewards are recomputed from the geometry with loops, so the tests compare two im
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import replace
 
 import numpy as np
+import pytest
 
 from searchopt.belief import GridSpec
+from searchopt.cli import main
 from searchopt.graph import Graph
 from searchopt.library import tiny_problem
 from searchopt.plan import AgentPlan, Plan
@@ -233,4 +236,40 @@ def random_plan(
     return Plan(tuple(agents))
 
 
-__all__ = ["CELL", "make_problem", "random_plan", "ref_evaluate", "tiny_graph", "tiny_problem"]
+# ---- the command line through main([...]) -----------------------------------------------
+def run(capsys: pytest.CaptureFixture[str], *argv: object) -> tuple[int, str, str]:
+    code = main([str(a) for a in argv])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def run_json(capsys: pytest.CaptureFixture[str], *argv: object) -> dict:
+    code, out, err = run(capsys, *argv)
+    assert code == 0, err
+    assert out.count("\n") == 1  # one JSON object on one line
+    return json.loads(out)
+
+
+def assert_bad(capsys: pytest.CaptureFixture[str], argv: list[object], *needles: str) -> str:
+    code, out, err = run(capsys, *argv)
+    assert code == 2, (out, err)
+    assert "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert lines[0].startswith("searchopt: error: ")
+    for n in needles:
+        assert n in lines[0], (n, lines[0])
+    return lines[0]
+
+
+__all__ = [
+    "CELL",
+    "assert_bad",
+    "run",
+    "run_json",
+    "make_problem",
+    "random_plan",
+    "ref_evaluate",
+    "tiny_graph",
+    "tiny_problem",
+]

@@ -10,33 +10,10 @@ import pytest
 from searchopt.cli import _usable, main
 from searchopt.registry import PLANNERS, SOLVERS, solver_names
 
+from .helpers import assert_bad, run, run_json
+
 SMALL = Path(__file__).resolve().parents[1] / "experiments" / "scenarios" / "small.toml"
 PNG = b"\x89PNG\r\n\x1a\n"
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def run_json(capsys: pytest.CaptureFixture[str], *argv: str) -> dict:
-    code, out, err = run(capsys, *argv)
-    assert code == 0, err
-    assert out.count("\n") == 1  # one JSON object on one line
-    return json.loads(out)
-
-
-def assert_bad(capsys: pytest.CaptureFixture[str], argv: list[str], *needles: str) -> str:
-    code, out, err = run(capsys, *argv)
-    assert code == 2, (out, err)
-    assert "Traceback" not in err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("searchopt: error: ")
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
-    return lines[0]
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,6 @@ import numpy as np
 import pytest
 
 from searchopt.budget import Budget
-from searchopt.cli import main
 from searchopt.config import InputError, load_scenario
 from searchopt.evaluate import evaluate
 from searchopt.experiments import apply_overrides, load, load_spec, stats
@@ -22,7 +21,7 @@ from searchopt.experiments.tasks import FixedRoutes, run_task
 from searchopt.models import bruteforce, milp
 from searchopt.registry import get
 
-from .helpers import tiny_problem
+from .helpers import assert_bad, run, tiny_problem
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "experiments" / "scenarios" / "small.toml"
@@ -43,24 +42,6 @@ planner = ["decoupled", "coupled"]
 agents = [1, 2]
 seeds = 3
 """
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: object) -> tuple[int, str, str]:
-    code = main([str(a) for a in argv])
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def assert_bad(capsys: pytest.CaptureFixture[str], argv: list[object], *needles: str) -> str:
-    code, out, err = run(capsys, *argv)
-    assert code == 2, (out, err)
-    assert "Traceback" not in err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    assert lines[0].startswith("searchopt: error: ")
-    for n in needles:
-        assert n in lines[0], (n, lines[0])
-    return lines[0]
 
 
 # ---- spec --------------------------------------------------------------------------------------
