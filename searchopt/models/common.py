@@ -39,6 +39,9 @@ from ..result import SolveResult
 Array = np.ndarray
 X, Z, Y, U, T = 0, 1, 2, 3, 4  # variable kinds
 Row = tuple[Array, Array, float, float]  # (indices, coefficients, lo, hi)
+# what a backend saw during one master solve: (perf_counter time, values or None, master bound
+# or None); :func:`optimise` turns these into the trace of the true objective and bound
+Event = tuple[float, "Array | None", "float | None"]
 
 
 @dataclass
@@ -421,6 +424,9 @@ class Master:
 
 
 class Backend(Protocol):
+    """One master problem, re-solved by :func:`optimise`. A backend may also keep an ``events``
+    list (:data:`Event`) filled during :meth:`solve` with improving solutions and bounds."""
+
     def set_objective(self, c: Array) -> None: ...
 
     def add_rows(self, rows: list[Row]) -> None: ...
@@ -470,6 +476,27 @@ def master_gaps(md: ModelData, budget: Budget, lam: float) -> tuple[float, float
     return budget.rel_gap, 0.5 * budget.tolerance(lam) * md.t_min
 
 
+class Trace:
+    """Incumbent and bound over time: (t_s, incumbent, bound) points from the start of the solve
+    (build included), one per change. A bound move smaller than a thousandth of the last one's
+    magnitude is not a point of its own (route branching moves its bound at every node)."""
+
+    def __init__(self, origin: float) -> None:
+        self.origin = origin
+        self.points: list[tuple[float, float, float]] = []
+
+    def mark(self, tp: float, incumbent: float, bound: float) -> None:
+        if self.points:
+            _, inc, bnd = self.points[-1]
+            if incumbent <= inc and bound >= bnd - 1e-3 * abs(bnd):
+                return
+        self.points.append((max(tp - self.origin, 0.0), float(incumbent), float(bound)))
+
+    def close(self, tp: float, incumbent: float, bound: float) -> None:
+        """The final point, always recorded (the curve runs to the end of the solve)."""
+        self.points.append((max(tp - self.origin, 0.0), float(incumbent), float(bound)))
+
+
 def optimise(
     md: ModelData,
     backend: Backend,
@@ -507,6 +534,8 @@ def _optimise(
     lam = best_ev.objective if md.rate else 0.0
     bound = md.total_w / (md.t_min if md.rate else 1.0)
     status, it, reason, still = "feasible", 0, "", 0
+    trace = Trace(t0 - build_s)
+    trace.mark(time.perf_counter(), best_ev.objective, bound)
     while True:
         it += 1
         left = deadline - time.perf_counter()
@@ -530,13 +559,17 @@ def _optimise(
                 {"reason": res.reason or res.status},
             )
         before = (bound, best_ev.objective)
-        if res.bound is not None and math.isfinite(res.bound):
-            bound = min(bound, md.rate_bound(lam, res.bound) if md.rate else res.bound)
-        if res.values is not None:
-            plan = md.decode(res.values)
-            ev = evaluate(pr, plan)
-            if ev.objective > best_ev.objective:
-                best, best_ev = plan, ev
+        events: list[Event] = getattr(backend, "events", [])
+        for tp, values, b in [*events, (time.perf_counter(), res.values, res.bound)]:
+            if b is not None and math.isfinite(b):
+                bound = min(bound, md.rate_bound(lam, b) if md.rate else b)
+            if values is not None:
+                plan = md.decode(values)
+                ev = evaluate(pr, plan)
+                if ev.objective > best_ev.objective:
+                    best, best_ev = plan, ev
+            trace.mark(tp, best_ev.objective, max(bound, best_ev.objective))
+        events.clear()
         bound = max(bound, best_ev.objective)
         if res.status == "interrupted" or interrupt.requested():
             status = "interrupted"
@@ -563,6 +596,7 @@ def _optimise(
             continue
         reason = "no progress (numerical tolerance)"
         break
+    trace.close(time.perf_counter(), best_ev.objective, bound)
     info: dict[str, object] = {
         "iterations": it,
         "cuts": md.cuts,
@@ -572,6 +606,7 @@ def _optimise(
         "rel_gap_tol": budget.rel_gap,
         "abs_gap_tol": budget.abs_gap,
         "time_limit_s": budget.time_limit,
+        "trace": tuple(trace.points),
     }
     if md.rate:
         info["lambda"] = lam

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 
 import numpy as np
 from ortools.sat.python import cp_model
@@ -24,10 +25,24 @@ from .. import interrupt
 from ..budget import Budget
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Master, ModelData, Row, T, solve_exact
+from .common import Event, Master, ModelData, Row, T, solve_exact
 
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
+
+
+class _Recorder(cp_model.CpSolverSolutionCallback):
+    """Each improving solution as an :data:`~searchopt.models.common.Event` (unscaled values)."""
+
+    def __init__(self, backend: CpsatBackend) -> None:
+        super().__init__()
+        self.b = backend
+
+    def on_solution_callback(self) -> None:
+        b = self.b
+        v = np.fromiter(self.response_proto.solution, float)[: b.md.n]
+        v[b.md.kind == T] /= b.S
+        b.events.append((time.perf_counter(), v, b.unscale(self.best_objective_bound)))
 
 
 class CpsatBackend:
@@ -49,6 +64,7 @@ class CpsatBackend:
                 self.vs.append(v)
         self.add_rows(md.rows)
         self.err = 0.0
+        self.events: list[Event] = []
         # routes first (the LP is near-integral once they are fixed; README "Route branching"),
         # each agent's hinted route before its others
         zs = np.arange(md.z0, md.y0)
@@ -63,6 +79,10 @@ class CpsatBackend:
             cp_model.CHOOSE_FIRST,
             cp_model.SELECT_MAX_VALUE,
         )
+
+    def unscale(self, b: float) -> float:
+        """A CP-SAT bound of the scaled objective as a bound of c.v (module docstring)."""
+        return (b + self.err) / self.S
 
     def add_rows(self, rows: list[Row]) -> None:
         kind = self.md.kind
@@ -125,7 +145,11 @@ class CpsatBackend:
             if k == "search_branching":
                 v = getattr(cp_model, v) if isinstance(v, str) else v
             setattr(p, k, v)
-        st = interrupt.run_waiting(lambda: sol.solve(self.m), sol.stop_search)
+        sol.best_bound_callback = lambda b: self.events.append(
+            (time.perf_counter(), None, self.unscale(b))
+        )
+        rec = _Recorder(self)
+        st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
         if st == cp_model.INFEASIBLE:
             return Master("infeasible", None, None, "the CP-SAT model is infeasible")
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
@@ -134,7 +158,7 @@ class CpsatBackend:
         if st in (cp_model.OPTIMAL, cp_model.FEASIBLE):
             vals = np.array([sol.value(v) for v in self.vs], float)
             vals[self.md.kind == T] /= self.S
-        bound = (sol.best_objective_bound + self.err) / self.S if st != cp_model.UNKNOWN else None
+        bound = self.unscale(sol.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
         return Master("interrupted" if interrupt.requested() else status, vals, bound)
 

@@ -26,7 +26,7 @@ import scipy.sparse as sp
 
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
-from .common import Master, ModelData, Row, X, Z
+from .common import Event, Master, ModelData, Row, X, Z
 
 Array = np.ndarray
 INF = highspy.kHighsInf
@@ -116,6 +116,7 @@ class RouteBranching:
         self.zub = md.ub[md.z0 : md.y0].astype(float)
         self.intk = np.isin(md.kind, (X, Z))
         self.stats = {"nodes": 0, "lps": 0, "mips": 0}
+        self.events: list[Event] = []
 
     # ---- Backend ---------------------------------------------------------------------------
     def set_objective(self, c: Array) -> None:
@@ -152,7 +153,19 @@ class RouteBranching:
         n_ag = md.problem.n_agents
         heap: list[tuple[float, int, int, tuple[int, ...]]] = [(-math.inf, 0, 0, (-1,) * n_ag)]
         count, timed_out = 0, False
+        last = (inc, math.inf)  # the (incumbent, bound) of the last event
+
+        def note() -> None:
+            """An event when the incumbent or the best-first bound moved (the trace)."""
+            nonlocal last
+            top = -heap[0][0] if heap else -math.inf
+            bnd = max(inc, closed, top)
+            if inc > last[0] or bnd < last[1]:
+                self.events.append((time.perf_counter(), best if inc > last[0] else None, bnd))
+                last = (inc, bnd)
+
         while heap:
+            note()
             nb, depth, _, fix = heap[0]
             if -nb <= inc + tol(-nb) and nb != -math.inf:
                 break  # best first: every open node is within the tolerance
