@@ -85,9 +85,65 @@ def test_overrides_reach_nested_fields_and_seeds_list(tmp_path: Path) -> None:
     assert sc.sensor.fov_diameter_km == load_scenario(SMALL).sensor.fov_diameter_km
 
 
+VARIANTS = """[[grid.variants]]
+name = "base"
+[[grid.variants]]
+name = "far base"
+set = {"uav.starts" = [[2.0, 2.0]], "mission.duration_s" = 300.0}
+"""
+
+
+def test_variants_are_one_axis_of_named_override_sets(tmp_path: Path) -> None:
+    """Each variant crosses the other factors once; its set reaches list-valued fields too."""
+    p = write_spec(
+        tmp_path, MISSION + '[grid.overrides]\n"sensor.p_detect" = [0.6, 0.9]\n' + VARIANTS
+    )
+    spec = load_spec(p)
+    assert len(spec.tasks) == 2 * 2 * 3 * 2 * 2
+    far = [t for t in spec.tasks if t.factors["variant"] == "far base"]
+    base = [t for t in spec.tasks if t.factors["variant"] == "base"]
+    assert len(far) == len(base) == 24
+    assert {tuple(map(tuple, t.payload["scenario"]["uav"]["starts"])) for t in far} == {((2.0, 2.0),)}
+    assert {t.payload["scenario"]["mission"]["duration_s"] for t in far} == {300.0}
+    plain = load_scenario(SMALL)
+    assert {t.payload["scenario"]["mission"]["duration_s"] for t in base} == {
+        plain.mission.duration_s
+    }
+    # a spec without variants keeps the ids it had: the base variant gives the same payloads
+    flat = load_spec(
+        write_spec(
+            tmp_path, MISSION + '[grid.overrides]\n"sensor.p_detect" = [0.6, 0.9]\n', "flat.toml"
+        )
+    )
+    assert {t.id for t in flat.tasks} == {t.id for t in base}
+    assert "variant" not in flat.tasks[0].factors
+
+
 @pytest.mark.parametrize(
     ("body", "field", "reason"),
     [
+        (
+            MISSION + '[[grid.variants]]\nname = "a"\n[[grid.variants]]\nname = "a"\n',
+            "grid.variants",
+            "distinct names",
+        ),
+        (
+            MISSION + '[[grid.variants]]\nname = "a"\nset = {"uav.spede" = 1.0}\n',
+            "grid.variants[0].set.uav.spede",
+            "unknown scenario key",
+        ),
+        (
+            MISSION + '[[grid.variants]]\nname = "a"\nset = {"sensor.p_detect" = 1.5}\n',
+            "grid.variants[0].set: sensor.p_detect",
+            "less than or equal to 1",
+        ),
+        (
+            MISSION
+            + '[grid.overrides]\n"sensor.p_detect" = [0.6]\n'
+            + '[[grid.variants]]\nname = "a"\nset = {"sensor.p_detect" = 0.5}\n',
+            "grid.variants[0].set",
+            "also in grid.overrides",
+        ),
         ('kind = "mission"\nscenarios = ["small.toml"\n', "(toml)", "invalid TOML"),
         ('kind = "sweep"\nscenarios = ["small.toml"]\n', "kind", "Input should be"),
         ('scenarios = ["small.toml"]\n', "kind", "Field required"),

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from . import stats
+from . import calibration, stats
 from .report import Figure, Section, runs_table, spec_block
 
 # Collins, Riehl & Vegdahl (2007): Table 1 mean T* (s) per M, Table 2 final CDP at M = 4
@@ -54,7 +54,7 @@ def _plt() -> Any:
 
 def _settings(tasks: pd.DataFrame) -> pd.Series:
     """A label per task for its scenario file and overrides (all factors but planner/M/seed)."""
-    over = [c for c in tasks.columns if c.startswith("override.")]
+    over = [c for c in tasks.columns if c.startswith("override.") or c == "variant"]
     base = (
         tasks["scenario_file"].astype(str)
         if "scenario_file" in tasks
@@ -62,7 +62,12 @@ def _settings(tasks: pd.DataFrame) -> pd.Series:
     )
     if not over:
         return base
-    parts = [c.removeprefix("override.") + "=" + tasks[c].astype(str) for c in over]
+    parts = [
+        tasks[c].astype(str)
+        if c == "variant"
+        else c.removeprefix("override.") + "=" + tasks[c].astype(str)
+        for c in over
+    ]
     lab = base
     for p in parts:
         lab = lab + " " + p
@@ -134,6 +139,8 @@ def mission_sections(tables: dict[str, pd.DataFrame]) -> list[Section]:
             mi[["task_id", "setting", "planner", "agents", "t_detect_s"]], on="task_id"
         )
         out += [_cdp_curves(cdp), _calibration(cdp)]
+    if calibration.applies(mi):
+        out.append(calibration.fit_section(mi, tables.get("cdp"), _fig, _plt()))
     return out
 
 

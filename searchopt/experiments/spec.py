@@ -42,13 +42,23 @@ class BudgetSpec(_Model):
     abs_gap: Annotated[float, Field(ge=0, allow_inf_nan=False)] = 1e-12
 
 
+class Variant(_Model):
+    """One named setting of a one-at-a-time design: dotted scenario keys and their values (any
+    TOML value, lists too: ``set = {"uav.starts" = [[2.0, 2.0]]}``)."""
+
+    name: Annotated[str, Field(min_length=1, max_length=80)]
+    set: dict[str, Any] = Field(default_factory=dict)
+
+
 class Grid(_Model):
-    """Factors; each list is one axis of the cartesian product."""
+    """Factors; each list is one axis of the cartesian product (``variants`` is one axis too:
+    a list of named override sets, for designs that vary one value at a time)."""
 
     planner: list[str] | None = None  # mission: planners simulated; gap: the run's planner
     agents: list[Annotated[int, Field(ge=1, le=16)]] | None = None
     seeds: Annotated[int, Field(ge=1, le=1_000_000)] | list[Annotated[int, Field(ge=0)]] = 1
     overrides: dict[str, list[Scalar]] = Field(default_factory=dict)
+    variants: list[Variant] | None = None
     # gap and solvers
     solvers: list[str] = Field(default_factory=list)
     # gap: planning calls K of each run whose HorizonProblem is solved
@@ -62,6 +72,15 @@ class Grid(_Model):
     def _nonempty_unique(cls, v: list[Any] | None) -> list[Any] | None:
         if v is not None and (not v or len(set(v)) != len(v)):
             raise ValueError("must be a non-empty list without repeats")
+        return v
+
+    @field_validator("variants")
+    @classmethod
+    def _named_once(cls, v: list[Variant] | None) -> list[Variant] | None:
+        if v is not None:
+            names = [x.name for x in v]
+            if not v or len(set(names)) != len(names):
+                raise ValueError("must be a non-empty list of distinct names")
         return v
 
     @field_validator("overrides")
@@ -211,7 +230,10 @@ def load_spec(path: str | Path) -> Spec:
     ids = [t.id for t in tasks]
     if len(set(ids)) != len(ids):
         raise InputError(p, "grid", "two grid points give the same task (repeated files?)")
-    h = _digest({"format": SPEC_FORMAT, "spec": model.model_dump(), "tasks": ids})
+    dump = model.model_dump()
+    if dump["grid"]["variants"] is None:  # specs written before the axis keep their hash
+        del dump["grid"]["variants"]
+    h = _digest({"format": SPEC_FORMAT, "spec": dump, "tasks": ids})
     return Spec(p, text, model, h[:16], tuple(tasks))
 
 
@@ -220,7 +242,7 @@ def _seeds(g: Grid) -> list[int]:
 
 
 def _run_tasks(p: Path, base: Path, model: SpecModel) -> list[Task]:
-    """mission / gap: scenario x overrides x planner x agents x seed."""
+    """mission / gap: scenario x overrides x variant x planner x agents x seed."""
     g = model.grid
     scen: list[tuple[str, Scenario, str]] = []
     for j, rel in enumerate(model.scenarios):
@@ -232,44 +254,52 @@ def _run_tasks(p: Path, base: Path, model: SpecModel) -> list[Task]:
         scen.append((rel, sc, _digest(sc.model_dump())))
     keys = list(g.overrides)
     combos = [dict(zip(keys, c, strict=True)) for c in itertools.product(*g.overrides.values())]
+    variants: list[Variant | None] = [*g.variants] if g.variants else [None]
+    for j, var in enumerate(variants):
+        both = sorted(set(var.set) & set(keys)) if var is not None else []
+        if both:
+            raise InputError(p, f"grid.variants[{j}].set", f"{both[0]} is also in grid.overrides")
     tasks = []
     budget = model.budget.model_dump()
-    for rel, sc, sc_hash in scen:
-        for over in combos:
-            try:
-                sco = apply_overrides(sc, over)
-            except KeyError as e:
-                raise InputError(p, f"grid.overrides.{e.args[0]}", "unknown scenario key") from None
-            except ValidationError as e:
-                err = validation_error(p, e)
-                raise InputError(p, f"grid.overrides: {err.field}", err.reason) from None
-            data = sco.model_dump(mode="json")
-            for planner, m, seed in itertools.product(
-                g.planner or [sco.planner.name], g.agents or [sco.uav.agents], _seeds(g)
-            ):
-                factors = {
-                    "scenario": sco.name,
-                    "scenario_file": rel,
-                    **{f"override.{k}": v for k, v in over.items()},
-                    "planner": planner,
-                    "agents": m,
-                    "seed": seed,
-                }
-                payload: dict[str, Any] = {
-                    "kind": model.kind,
-                    "scenario": data,
-                    "planner": planner,
-                    "agents": m,
-                    "seed": seed,
-                    "budget": budget,
-                }
-                if model.kind == "mission":
-                    payload["trajectories"] = model.record_trajectories
-                else:
-                    payload["calls"] = sorted(g.calls)
-                    payload["solvers"] = list(g.solvers)
-                ident = {"format": SPEC_FORMAT, "payload": payload, "scenario_hash": sc_hash}
-                tasks.append(Task(_digest(ident)[:16], factors, payload))
+    for (rel, sc, sc_hash), over, var in itertools.product(scen, combos, variants):
+        field = "grid.overrides" if var is None else f"grid.variants[{variants.index(var)}].set"
+        try:
+            sco = apply_overrides(sc, {**over, **(var.set if var is not None else {})})
+        except KeyError as e:
+            key = e.args[0]
+            field = "grid.overrides" if key in over else field
+            raise InputError(p, f"{field}.{key}", "unknown scenario key") from None
+        except ValidationError as e:
+            err = validation_error(p, e)
+            raise InputError(p, f"{field}: {err.field}", err.reason) from None
+        data = sco.model_dump(mode="json")
+        for planner, m, seed in itertools.product(
+            g.planner or [sco.planner.name], g.agents or [sco.uav.agents], _seeds(g)
+        ):
+            factors = {
+                "scenario": sco.name,
+                "scenario_file": rel,
+                **({"variant": var.name} if var is not None else {}),
+                **{f"override.{k}": v for k, v in over.items()},
+                "planner": planner,
+                "agents": m,
+                "seed": seed,
+            }
+            payload: dict[str, Any] = {
+                "kind": model.kind,
+                "scenario": data,
+                "planner": planner,
+                "agents": m,
+                "seed": seed,
+                "budget": budget,
+            }
+            if model.kind == "mission":
+                payload["trajectories"] = model.record_trajectories
+            else:
+                payload["calls"] = sorted(g.calls)
+                payload["solvers"] = list(g.solvers)
+            ident = {"format": SPEC_FORMAT, "payload": payload, "scenario_hash": sc_hash}
+            tasks.append(Task(_digest(ident)[:16], factors, payload))
     return tasks
 
 
