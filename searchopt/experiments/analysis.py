@@ -367,11 +367,19 @@ def gap_sections(tables: dict[str, pd.DataFrame]) -> list[Section]:
         gf[f"gap:{h}"] = g
     s.blocks.append(pd.DataFrame(rows))
     if "agents" in gf:
-        by_m = gf[gf["proven"]].groupby("agents")[[f"gap:{h}" for h in heur]].mean()
+        # per scenario/setting and flying planner too, where the store has several
+        keys = [c for c in ("setting", "planner") if c in gf and gf[c].nunique() > 1]
+        keys.append("agents")
+        pg = gf[gf["proven"]].groupby(keys)
+        by_m = pg[[f"gap:{h}" for h in heur]].mean()
         by_m.columns = [c.removeprefix("gap:") for c in by_m.columns]
-        by_m.insert(0, "proven", gf[gf["proven"]].groupby("agents").size())
-        s.blocks.append("Mean gap on proven instances per number of agents M:")
-        s.blocks.append(by_m.reset_index().rename(columns={"agents": "M"}))
+        by_m.insert(0, "proven", pg.size())
+        what = " and ".join(["the run's planner" if k == "planner" else k for k in keys[:-1]])
+        s.blocks.append(
+            "Mean gap on proven instances per number of agents M"
+            + (f" (per {what}):" if what else ":")
+        )
+        s.blocks.append(by_m.reset_index().rename(columns={"agents": "M", "planner": "run by"}))
     parts = _gap_parts(gf, solvers)
     out = [s]
     if parts is not None:
