@@ -77,6 +77,7 @@ class SimulationResult:
     looks: tuple[tuple[int, int, tuple[float, float]], ...]  # (epoch, agent, aim)
     graph_vertices: int
     frame: Frame | None = None
+    replan_status: tuple[str, ...] = ()  # the planner's SolveResult.status at every replan
 
     @property
     def detected(self) -> bool:
@@ -106,6 +107,9 @@ class SimulationResult:
             "replans": self.replans,
             "replan_ms_median": float(np.median(self.replan_ms)) if self.replan_ms else None,
             "graph_vertices": self.graph_vertices,
+            # an exact planner proves its horizon optimal (within the budget) at this many
+            # replans; a heuristic at none
+            "replans_optimal": sum(st == "optimal" for st in self.replan_status),
         }
 
     def __repr__(self) -> str:
@@ -140,6 +144,7 @@ class Simulator:
         self.calls = 0
         self.replan_ms: list[float] = []
         self.timing: list[dict[str, float]] = []
+        self.status: list[str] = []
         self.t_detect: float | None = None
         self.cdp: list[tuple[float, float, float]] = [(0.0, 0.0, 0.0)]
         self.looks: list[tuple[int, int, tuple[float, float]]] = []
@@ -177,6 +182,7 @@ class Simulator:
                 "agents": len(planning),
             }
         )
+        self.status.append(res.status)
         if res.plan is None:
             raise RuntimeError(f"{self.preset.name} returned no plan ({res.status})")
         for i, a in enumerate(planning):
@@ -290,6 +296,7 @@ class Simulator:
             looks=tuple(self.looks),
             graph_vertices=int(w.graph.active.sum()),
             frame=self.frame if self.frame is not None else self.capture(),
+            replan_status=tuple(self.status),
         )
 
     def capture(self) -> Frame:

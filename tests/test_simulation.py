@@ -183,3 +183,15 @@ def test_same_numbers_as_before_paper_scale(planner):
     got = simulate(load_scenario(scenario_path("paper")), planner, 4, 0).metrics()
     got.pop("replan_ms_median")
     assert got == want
+
+
+def test_replans_optimal_counts_the_proven_replans(small):
+    """An exact planner proves every horizon of a short run optimal; a heuristic proves none."""
+    short = small.model_copy(
+        update={"mission": small.mission.model_copy(update={"duration_s": 120})}
+    )
+    exact = simulate(short, "exact-milp", agents=1, seed=2)
+    heur = simulate(short, "coupled", agents=1, seed=2)
+    assert exact.replans >= 2 and set(exact.replan_status) == {"optimal"}
+    assert exact.metrics()["replans_optimal"] == exact.replans
+    assert len(heur.replan_status) == heur.replans and heur.metrics()["replans_optimal"] == 0

@@ -91,6 +91,7 @@ _MISSION_KEYS = (
     "mission_s",
     "replans",
     "replan_ms_median",
+    "replans_optimal",
     "graph_vertices",
 )
 
