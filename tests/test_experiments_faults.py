@@ -188,7 +188,13 @@ def test_experiment_exits_1_with_a_summary_when_tasks_fail(
 REPORT_SPECS = {
     "mission": (
         SWEEP.replace("seeds = 5", "seeds = 3"),
-        ["Paper Table 1", "Paper Table 2", "CDP(t) curves", "Belief calibration"],
+        [
+            "Paper Table 1",
+            "Paper Table 2",
+            "CDP(t) curves",
+            "Belief calibration",
+            "Paired by seed: final CDP against coupled",
+        ],
     ),
     "gap": (
         'kind = "gap"\nscenarios = ["small.toml"]\n[budget]\ntime_limit = 20\nthreads = 1\n'

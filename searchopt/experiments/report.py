@@ -155,18 +155,23 @@ def _atomic(path: Path, write: Callable[[str], object]) -> None:
 
 def build(tables: dict[str, pd.DataFrame]) -> tuple[str, list[Section]]:
     """The report's title and sections from the store's tables."""
-    from . import analysis
+    from . import analysis, pairs
 
     meta = dict(zip(tables["meta"]["key"], tables["meta"]["value"], strict=True))
     kind = meta.get("kind", "?")
     title = f"Experiment report: {meta.get('spec_name', '?')} ({kind})"
     sections: list[Section] = [analysis.overview(tables, meta)]
+    extra: Section | None = None  # the paired comparisons (pairs.py), where the store has them
     if kind == "mission":
         sections += analysis.mission_sections(tables)
+        extra = pairs.mission_pairs(tables)
     elif kind == "gap":
         sections += analysis.gap_sections(tables)
+        extra = pairs.gap_run_section(tables)
     elif kind == "solvers":
         sections += analysis.solver_sections(tables)
+    if extra is not None:
+        sections.append(extra)
     sections.append(analysis.provenance(tables, meta))
     return title, sections
 
