@@ -174,6 +174,7 @@ def test_same_numbers_as_before_the_pipeline(small):
             continue
         got = simulate(small, planner, int(m), int(seed)).metrics()
         got.pop("replan_ms_median")
+        assert got.pop("replans_optimal") == 0, key  # a heuristic proves no horizon optimal
         assert got == exp, key
 
 
@@ -182,6 +183,7 @@ def test_same_numbers_as_before_paper_scale(planner):
     want = json.loads(REGRESSION.read_text())[f"paper/{planner}/4/0"]
     got = simulate(load_scenario(scenario_path("paper")), planner, 4, 0).metrics()
     got.pop("replan_ms_median")
+    assert got.pop("replans_optimal") == 0  # a heuristic proves no horizon optimal
     assert got == want
 
 
