@@ -69,18 +69,28 @@ def mission_rows(rng: np.random.Generator, n_cdp: int = 241) -> dict[str, list[d
     }
 
 
-def bench_store(n: int, tmp: Path) -> dict:
-    """ms per Store.record: a trivial task (1 row) and a mission-sized one (262 rows)."""
+def bench_store(n: int, tmp: Path, repeats: int = 5) -> dict:
+    """ms per Store.record: a trivial task (1 row) and a mission-sized one (262 rows); wall and
+    CPU time (SQLite runs in this process, so CPU time is what a loaded machine does not
+    inflate), medians over ``repeats`` blocks of ``n`` tasks."""
     out = {}
     trivial = {"trivial": [{"value": 1}]}
     for name, rows in (("trivial", trivial), ("mission", mission_rows(np.random.default_rng(0)))):
         st = open_store(tmp / f"store-{name}.sqlite", {"spec_hash": "bench"})
-        t0 = time.perf_counter()
-        for i in range(n):
-            st.record(f"t{i}", "bench", {"seed": i}, "done", rows, started=0.0, ended=1.0)
-        dt = time.perf_counter() - t0
+        walls, cpus = [], []
+        for k in range(repeats):
+            t0, c0 = time.perf_counter(), time.process_time()
+            for i in range(k * n, (k + 1) * n):
+                st.record(f"t{i}", "bench", {"seed": i}, "done", rows, started=0.0, ended=1.0)
+            walls.append(1e3 * (time.perf_counter() - t0) / n)
+            cpus.append(1e3 * (time.process_time() - c0) / n)
         st.close()
-        out[name] = {"tasks": n, "ms_per_task": 1e3 * dt / n, "rows": sum(map(len, rows.values()))}
+        out[name] = {
+            "tasks": n * repeats,
+            "ms_per_task": float(np.median(walls)),
+            "cpu_ms_per_task": float(np.median(cpus)),
+            "rows": sum(map(len, rows.values())),
+        }
     return out
 
 
@@ -181,12 +191,12 @@ def main() -> None:
             "cpus": os.cpu_count(),
             "python": platform.python_version(),
             "load_avg_at_start": os.getloadavg(),
-            "note": "shared 2-core machine, other engineers' jobs running: timings inflated",
+            "note": "shared 2-core machine, other jobs running (see load_avg): wall times inflated",
         }
     }
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        res["store"] = bench_store(200 if q else 2000, tmp)
+        res["store"] = bench_store(200 if q else 1000, tmp)
         print("store", res["store"], flush=True)
         res["local_executor"] = bench_local(100 if q else 1000, tmp, 1 if q else 3)
         print("local", res["local_executor"], flush=True)

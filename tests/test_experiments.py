@@ -245,6 +245,24 @@ def test_store_replaces_a_task_atomically(tmp_path: Path) -> None:
     assert "x" in d["tasks"].columns  # factors spread into columns
 
 
+def test_store_keeps_ragged_rows_lists_and_odd_ids(tmp_path: Path) -> None:
+    """Rows with different keys, list cells (JSON), one column, and an id with a quote."""
+    st = open_store(tmp_path / "s.sqlite", {"spec_hash": "h"})
+    rows = {
+        "r": [{"a": 1, "b": [1, 2]}, {"b": None, "c": "x"}, {"c": "y", "a": 3}],
+        "one": [{"v": 1.5}, {"v": 2.5}],
+    }
+    st.record("it's", "h", {}, "done", rows)
+    st.record("it's", "h", {}, "done", rows)  # run again: replaced, not doubled
+    st.close()
+    d = load(tmp_path / "s.sqlite")
+    r = d["r"].sort_values("c", na_position="first")
+    assert r["task_id"].tolist() == ["it's"] * 3
+    assert r["a"].tolist()[0] == 1 and r["b"].tolist()[0] == "[1, 2]"
+    assert r["c"].tolist()[1:] == ["x", "y"] and r["a"].tolist()[2] == 3
+    assert d["one"]["v"].tolist() == [1.5, 2.5]
+
+
 def test_store_refuses_foreign_files_unchanged(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -16,6 +16,8 @@ import sqlite3
 import time
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from itertools import chain
+from operator import itemgetter
 from pathlib import Path
 from typing import Any
 
@@ -35,6 +37,30 @@ def _cell(v: Any) -> Any:
     return json.dumps(v)
 
 
+_PLAIN = {type(None), bool, int, float, str}
+
+
+def _columns_of(rows: list[dict[str, Any]]) -> tuple[list[str], bool]:
+    """The columns of ``rows`` in first-seen order, and whether every row has all of them (the
+    common case, tested in C: then the rows bind through one itemgetter)."""
+    k0 = rows[0].keys()
+    if all(map(k0.__eq__, map(dict.keys, rows))):
+        return list(k0), True
+    return list(dict.fromkeys(k for r in rows for k in r)), False
+
+
+def _values(rows: list[dict[str, Any]], cols: list[str], uniform: bool) -> list[tuple[Any, ...]]:
+    """The rows as tuples in column order; only non-scalar cells (lists, dicts) go through
+    JSON, and the type test runs once over all cells in C (a mission task has ~1,000)."""
+    if uniform and len(cols) > 1:
+        vals = list(map(itemgetter(*cols), rows))
+    else:
+        vals = [tuple(r.get(c) for c in cols) for r in rows]
+    if set(map(type, chain.from_iterable(vals))) <= _PLAIN:
+        return vals
+    return [tuple(map(_cell, v)) for v in vals]
+
+
 class Store:
     """An open store. Use :func:`open_store` (checks and creates) or :func:`read_store`."""
 
@@ -44,11 +70,16 @@ class Store:
         self._refresh()
 
     def _refresh(self) -> None:
-        """Re-read the schema (after a rolled-back transaction that may have added tables)."""
+        """Re-read the schema and the recorded ids (after a rolled-back transaction that may
+        have added tables)."""
         self._columns = {
             name: [r[1] for r in self.con.execute(f'PRAGMA table_info("{name}")')]
             for (name,) in self.con.execute("SELECT name FROM sqlite_master WHERE type='table'")
         }
+        has_tasks = "tasks" in self._columns
+        self._known = (
+            {r[0] for r in self.con.execute("SELECT id FROM tasks")} if has_tasks else set()
+        )
 
     # ---- reading ----------------------------------------------------------------------------
     def meta(self) -> dict[str, str]:
@@ -67,8 +98,7 @@ class Store:
                 "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)", list(items.items())
             )
 
-    def _ensure(self, table: str, rows: list[dict[str, Any]]) -> list[str]:
-        cols = list(dict.fromkeys(k for r in rows for k in r))
+    def _ensure(self, table: str, cols: list[str]) -> None:
         have = self._columns.get(table)
         if have is None:
             # no declared type (no affinity): a value is stored as it is, so a column whose
@@ -82,7 +112,6 @@ class Store:
                 if c not in have:
                     self.con.execute(f'ALTER TABLE "{table}" ADD COLUMN "{c}"')
                     have.append(c)
-        return cols
 
     def record(
         self,
@@ -122,18 +151,22 @@ class Store:
         prov: dict[str, str],
     ) -> None:
         with transaction(self.con):
-            for table in self._columns:
-                if table not in ("meta", "tasks"):
-                    self.con.execute(f'DELETE FROM "{table}" WHERE task_id = ?', (task_id,))
+            if task_id in self._known:  # a task run again: its old rows go first
+                for table in self._columns:
+                    if table not in ("meta", "tasks"):
+                        self.con.execute(f'DELETE FROM "{table}" WHERE task_id = ?', (task_id,))
             for table, trs in (rows or {}).items():
                 if not trs:
                     continue
-                cols = self._ensure(table, trs)
-                names = ", ".join(f'"{c}"' for c in ["task_id", *cols])
-                marks = ", ".join("?" * (len(cols) + 1))
+                cols, uniform = _columns_of(trs)
+                self._ensure(table, cols)
+                names = ", ".join(f'"{c}"' for c in cols)
+                marks = ", ".join("?" * len(cols))
+                # the id as a quoted literal, so the rows bind as they are (no per-row copy)
+                lit = "'" + task_id.replace("'", "''") + "'"
                 self.con.executemany(
-                    f'INSERT INTO "{table}" ({names}) VALUES ({marks})',
-                    [[task_id, *(_cell(r.get(c)) for c in cols)] for r in trs],
+                    f'INSERT INTO "{table}" (task_id, {names}) VALUES ({lit}, {marks})',
+                    _values(trs, cols, uniform),
                 )
             self.con.execute(
                 "INSERT OR REPLACE INTO tasks (id, spec_hash, factors, status, error, started, "
@@ -152,6 +185,7 @@ class Store:
                     prov.get("git_commit"),
                 ),
             )
+        self._known.add(task_id)
 
     def close(self) -> None:
         self.con.close()
