@@ -26,6 +26,7 @@ PAPER_RATIO = {1: 1.0, 2: 0.74, 3: 0.61, 4: 0.58}
 PAPER_CDP = {"static-lattice": 0.32, "decoupled": 0.75, "coupled": 0.78}
 JOINT = ("milp", "cpsat")
 FIXED = "@coupled-routes"
+GAP_FLOOR = 1e-7  # the progress plots' log scale: below the solvers' gap tolerance (1e-6)
 
 
 def _pm(m: float, h: float, fmt: str = ".3f") -> str:
@@ -515,15 +516,29 @@ def solver_sections(tables: dict[str, pd.DataFrame]) -> list[Section]:
             "carries no 'trace'), so there are no curves."
         )
     else:
+        s.blocks.append(
+            "Per instance, relative to the best objective any run found (f*): the primal gap "
+            "(f* - incumbent) / f* (solid) and the dual gap (bound - f*) / f* (dashed) over time, "
+            f"log scale, floored at {GAP_FLOOR:g}. A run is proven where its two curves meet the "
+            "floor; the trace starts when the model is built and the warm start scored."
+        )
         plt = _plt()
         pr = prog.merge(runs[["task_id", "instance", "solver"]], on="task_id")
         for j, (inst, g) in enumerate(pr.groupby("instance", sort=True)):
+            best = float(g["incumbent"].max())
             fig, ax = plt.subplots(figsize=(5, 3.2))
             for solver, q in g.groupby("solver", sort=True):
-                line = ax.step(q["t_s"], q["incumbent"], where="post", label=f"{solver} incumbent")
-                ax.step(q["t_s"], q["bound"], where="post", ls="--", color=line[0].get_color())
+                primal = ((best - q["incumbent"]) / best).clip(lower=GAP_FLOOR)
+                dual = ((q["bound"] - best) / best).clip(lower=GAP_FLOOR)
+                line = ax.step(q["t_s"], primal, where="post", label=str(solver))
+                ax.step(q["t_s"], dual, where="post", ls="--", color=line[0].get_color())
+            ax.set_yscale("log")
             ax.set_xlabel("t (s)")
+            ax.set_ylabel("gap to best found")
+            ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
-            s.blocks.append(_fig(fig, f"progress_{j}", f"Incumbent (solid) and bound, {inst}"))
+            s.blocks.append(
+                _fig(fig, f"progress_{j}", f"Primal (solid) and dual (dashed) gap, {inst}")
+            )
     out.append(s)
     return out
