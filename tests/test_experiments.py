@@ -103,7 +103,9 @@ def test_variants_are_one_axis_of_named_override_sets(tmp_path: Path) -> None:
     far = [t for t in spec.tasks if t.factors["variant"] == "far base"]
     base = [t for t in spec.tasks if t.factors["variant"] == "base"]
     assert len(far) == len(base) == 24
-    assert {tuple(map(tuple, t.payload["scenario"]["uav"]["starts"])) for t in far} == {((2.0, 2.0),)}
+    assert {tuple(map(tuple, t.payload["scenario"]["uav"]["starts"])) for t in far} == {
+        ((2.0, 2.0),)
+    }
     assert {t.payload["scenario"]["mission"]["duration_s"] for t in far} == {300.0}
     plain = load_scenario(SMALL)
     assert {t.payload["scenario"]["mission"]["duration_s"] for t in base} == {
