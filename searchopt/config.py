@@ -99,6 +99,10 @@ class TargetConfig(_Model):
     noise: NonNeg = 0.0
     # ncv: initial speed of truth and particles (km/s), random heading.
     speed_km_s: NonNeg = 0.0
+    # Where a truth drawn from a grid cell sits: "uniform" inside the cell (a continuous world)
+    # or at its "centre", the point the belief's cell hypothesis stands for (2.2), so that a
+    # look is credited exactly when it can detect. The same draws either way (paired seeds).
+    truth_in_cell: Literal["uniform", "centre"] = "uniform"
 
 
 class PlannerConfig(_Model):

@@ -132,7 +132,7 @@ class World:
         streams = Streams.from_seed(seed)
         base = base_graph(sc, graph)
         belief = Belief.from_scenario(sc, streams.belief)
-        truth = draw_truth(belief, streams.truth)
+        truth = draw_truth(belief, streams.truth, sc.target.truth_in_cell == "centre")
         vel = np.zeros(2)
         if sc.target.motion == "ncv" and sc.target.speed_km_s > 0:
             ang = streams.truth.random() * 2 * np.pi
@@ -181,17 +181,20 @@ class World:
         return np.asarray(fe, int), np.asarray(fa, float).reshape(-1, 2), np.asarray(fp, float)
 
 
-def draw_truth(belief: Belief, rng: np.random.Generator) -> Array:
+def draw_truth(belief: Belief, rng: np.random.Generator, centre: bool = False) -> Array:
     """The truth target drawn from the prior x(0) as represented (docs/DECISIONS.md, Truth).
 
-    A cell (then uniform inside it) or a particle, with probability equal to its weight, so the
-    belief is calibrated by construction.
+    A cell (then uniform inside it, or at its centre with ``centre``) or a particle, with
+    probability equal to its weight, so the belief is calibrated by construction up to the
+    cell-centre point model of a look (2.2). The offset is drawn in both cases, so a seed gives
+    the same cell and the same later draws either way.
     """
     pts, w = belief.points()
     i = int(rng.choice(len(w), p=w / w.sum()))
     if i >= belief.grid.n:
         return pts[i].copy()
-    return pts[i] + (rng.random(2) - 0.5) * np.array([belief.grid.dx, belief.grid.dy])
+    off = (rng.random(2) - 0.5) * np.array([belief.grid.dx, belief.grid.dy])
+    return pts[i] + (0.0 if centre else off)
 
 
 def snapshot(

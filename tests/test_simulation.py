@@ -197,3 +197,23 @@ def test_replans_optimal_counts_the_proven_replans(small):
     assert exact.replans >= 2 and set(exact.replan_status) == {"optimal"}
     assert exact.metrics()["replans_optimal"] == exact.replans
     assert len(heur.replan_status) == heur.replans and heur.metrics()["replans_optimal"] == 0
+
+
+def test_truth_in_cell_centre_is_the_cell_centre_of_the_same_draw(small):
+    """target.truth_in_cell = "centre" puts a grid truth on its cell's centre; the cell and every
+    later draw are those of the default "uniform" run with the same seed (paired seeds)."""
+    grid_only = small.model_copy(
+        update={"prior": small.prior.model_copy(update={"grid_mass": 1.0, "clusters": []})}
+    )
+    centre = grid_only.model_copy(
+        update={"target": grid_only.target.model_copy(update={"truth_in_cell": "centre"})}
+    )
+    for seed in range(6):
+        a, b = Simulator(grid_only, seed=seed), Simulator(centre, seed=seed)
+        g = a.world.belief.grid
+        ia = np.floor(a.world.truth / [g.dx, g.dy])
+        np.testing.assert_array_equal(ia, np.floor(b.world.truth / [g.dx, g.dy]))
+        np.testing.assert_allclose(b.world.truth, (ia + 0.5) * [g.dx, g.dy], atol=1e-12)
+        ra, rb = a.run(), b.run()
+        # detections do not change the plans (after_detection = "search"): same predicted CDP
+        np.testing.assert_array_equal(ra.cdp_no_detection, rb.cdp_no_detection)

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from . import calibration, stats
+from . import belief, calibration, stats
 from .report import Figure, Section, runs_table, spec_block
 
 # Collins, Riehl & Vegdahl (2007): Table 1 mean T* (s) per M, Table 2 final CDP at M = 4
@@ -140,6 +140,8 @@ def mission_sections(tables: dict[str, pd.DataFrame]) -> list[Section]:
             mi[["task_id", "setting", "planner", "agents", "t_detect_s"]], on="task_id"
         )
         out += [_cdp_curves(cdp), _calibration(cdp)]
+    if belief.applies(tables["tasks"]):
+        out.append(belief.discretisation_section(tables["mission"], tables["tasks"]))
     if calibration.applies(mi):
         out.append(calibration.fit_section(mi, tables.get("cdp"), _fig, _plt()))
     return out
