@@ -109,6 +109,11 @@ class PlannerConfig(_Model):
     name: str = "coupled"
     horizon: Annotated[int, Field(ge=1, le=6)] = 3
     objective: Literal["rate", "reward"] = "rate"
+    # What the GBMPS planners divide by under objective "rate" (DECISIONS.md, "Objective rate"):
+    # "route": the reward of the whole route over its planned flight time (committed stretch
+    # plus path, the project's rule); "path": eq 18 as written, r(P) / c(P) of the new path
+    # P = (v_{i+2}, ..., v_{i+l}) alone. The exact models and the scorer always use "route".
+    rate: Literal["route", "path"] = "route"
     # Dynamic graph (2.7): prune vertices whose mass within the FOR is below this threshold.
     prune_threshold: NonNeg = 1e-3
     min_vertices: Annotated[int, Field(ge=4)] = 12

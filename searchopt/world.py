@@ -252,6 +252,8 @@ def snapshot(
             "scenario": sc.name,
             "seed": world.seed,
             "epoch": world.k,
+            # only when not the default, so that the instances of "route" runs stay as they were
+            **({"rate": sc.planner.rate} if sc.planner.rate != "route" else {}),
             **(meta or {}),
             "agents": planning,
         },

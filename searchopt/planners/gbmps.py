@@ -2,8 +2,11 @@
 
 Agents plan in order 1..M; agent a sees the remaining undetected mass after the schedules of
 agents 1..a-1 (sequential conditional cooperation, eqs 15, 16). Candidate paths are compared by
-the average reward r(P)/c(P) (eq 18, objective "rate") or by r(P) (objective "reward"), where
-c(P) is the planned flight time of the agent's whole route (committed part and path).
+the average reward r(P)/c(P) (eq 18, objective "rate") or by r(P) (objective "reward"). By
+default ("route", DECISIONS.md) r and c are the reward and planned flight time of the agent's
+whole route (committed stretch and path); with the problem's ``meta["rate"] == "path"`` they are
+eq 18 as the paper writes it, the reward of the looks on the new path P = (v_{i+2}, ..., v_{i+l})
+alone over c(P) = the sum of P's edge transit times (2.6).
 
 How paths are scored is injected (a :class:`PathScorer`, as a Stone Soup sensor manager takes a
 reward function), not chosen by a flag inside the loop:
@@ -44,14 +47,22 @@ def best_schedule(
     return improve(lt, a, slots, start, u)
 
 
-def for_scores(pr: HorizonProblem, a: int, u: Array) -> Array:
-    """FOR(P) reward (17) of every route of agent a, conditioned on the mass u."""
+def path_rate(pr: HorizonProblem) -> bool:
+    """True when paths are compared by eq 18 as written: r(P) / c(P) of the new path alone."""
+    return pr.objective == "rate" and pr.meta.get("rate", "route") == "path"
+
+
+def for_scores(pr: HorizonProblem, a: int, u: Array, own: bool = False) -> Array:
+    """FOR(P) reward (17) of every route of agent a, conditioned on the mass u.
+
+    ``own``: of the new path's edges only (eq 18 as written), not of the committed stretch too.
+    """
     fe = for_elements(pr, a)
     out = np.empty(len(pr.routes(a)))
     mark = np.zeros(len(u), bool)
     for r, route in enumerate(pr.routes(a)):
         mark[:] = False
-        for n in route.nodes:  # an element seen from several nodes counts once (union)
+        for n in route.nodes[int(own) :]:  # an element seen from several nodes counts once
             mark[fe[n]] = True
         out[r] = pr.sensor.p_detect * float(u[mark].sum())
     return out
@@ -85,7 +96,7 @@ class ForScorer:
         return None
 
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
-        return PathScores(for_scores(pr, a, u))
+        return PathScores(for_scores(pr, a, u, own=path_rate(pr)))
 
 
 class ScheduleScorer:
@@ -98,6 +109,13 @@ class ScheduleScorer:
         if lt is None:
             raise ValueError("the coupled scorer needs the look table of every path")
         rewards, choices = tree_greedy(lt, a, u)
+        if path_rate(pr):
+            # eq 18 as written: the path's own looks; the committed stretch (the tree's root) is
+            # scheduled once, before any branch, so its greedy reward is one number for all paths
+            last = pr.agents[a].last_aim
+            root = lt.node_slots[a][0]
+            lst = None if last is None else np.asarray(last, float)
+            rewards = rewards - greedy_slots(lt, root, u.copy(), lst, -1)[1]
         return PathScores(rewards, choices)
 
 
@@ -116,9 +134,12 @@ def scorer_named(name: str | PathScorer) -> PathScorer:
 
 
 def _pick(pr: HorizonProblem, a: int, scores: Array) -> int:
+    """argmax of r(P) / c(P) (eq 18) or r(P); c(P) of the whole route, or of the path alone."""
     if pr.objective == "rate":
-        times = np.array([r.length_km / pr.speed for r in pr.routes(a)])
-        scores = scores / np.maximum(times, 1e-9)
+        km = np.array([r.length_km for r in pr.routes(a)])
+        if path_rate(pr):
+            km = km - pr.nodes(a)[0].end_km  # c(P): from v_{i+2}, the last committed waypoint
+        scores = scores / np.maximum(km / pr.speed, 1e-9)
     return int(np.argmax(scores))
 
 
