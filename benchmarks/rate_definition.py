@@ -29,7 +29,7 @@ def load(d: Path) -> pd.DataFrame:
 
 
 def pm(x: float, h: float, f: str = ".3f") -> str:
-    return f"{x:{f}} ± {h:{f}}" if np.isfinite(h) else f"{x:{f}}"
+    return f"{x:{f}} ± {h:{f.lstrip('+')}}" if np.isfinite(h) else f"{x:{f}}"
 
 
 def main(argv: list[str] | None = None) -> None:
