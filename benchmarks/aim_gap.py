@@ -1,6 +1,7 @@
 """The aim-discretisation gap (issue 10 part 3): proven MILP optima refined off the candidate aims.
 
-    PYTHONPATH=. python benchmarks/aim_gap.py [--time-limit S] [--gap-seeds N] [--out DIR]
+    PYTHONPATH=. python benchmarks/aim_gap.py [--time-limit S] [--out DIR]
+    PYTHONPATH=. python benchmarks/aim_gap.py --no-library --gap-seeds N [--gap-scenarios S ..]
 
 The joint MILP is optimal over the candidate aims of 2.4 (cell centres and particle-cloud centres
 inside the FOR). Each optimum is refined by :func:`searchopt.refine.refine_aims` (compass search
@@ -12,9 +13,10 @@ cells the FOV covers only partly; the second refinement holds every look's cover
 (``keep_cells``), so its gain comes from the particles (points) alone.
 
 Instances: the library (searchopt/data/instances) and, with ``--gap-seeds N``, the team problems
-met at planning calls 0, 4, 8 of coupled runs on small.toml and paper.toml at M = 1..4, seeds
-0..N-1 (as the gaps spec derives them). Writes ``aim-gap.json`` (rows, summary, machine) and
-``report.md`` to DIR (default experiments/results/aim-gap). Timings are of a shared machine.
+met at planning calls 0, 4, 8 of coupled runs on the scenarios (default small.toml and
+paper.toml) at M = 1..4, seeds 0..N-1 (as the gaps spec derives them). Writes
+``aim-gap.json`` (rows, summary, machine) and ``report.md`` to DIR (default
+experiments/results/aim-gap). Timings are of a shared machine.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ from searchopt.resources import instance_dir
 from searchopt.simulation import planning_instances
 
 ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_OUT = ROOT / "experiments" / "results" / "aim-gap"
 
 
 def library() -> list[tuple[str, str, so.HorizonProblem]]:
@@ -45,9 +48,9 @@ def library() -> list[tuple[str, str, so.HorizonProblem]]:
     return [(n, n.split("-")[0], so.HorizonProblem.load(so.instance_path(n))) for n in names]
 
 
-def gap_instances(seeds: int) -> list[tuple[str, str, so.HorizonProblem]]:
+def gap_instances(seeds: int, scenarios: list[str]) -> list[tuple[str, str, so.HorizonProblem]]:
     out = []
-    for scen in ("small", "paper"):
+    for scen in scenarios:
         sc = load_scenario(so.scenario_path(scen))
         for m in (1, 2, 3, 4):
             for seed in range(seeds):
@@ -113,6 +116,12 @@ def summarise(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
+def shown(path: Path) -> str:
+    """``path`` relative to the repository root when inside it."""
+    p = path.resolve()
+    return str(p.relative_to(ROOT)) if p.is_relative_to(ROOT) else str(p)
+
+
 def pct(x: float) -> str:
     return f"{100 * x:.2f} %"
 
@@ -121,8 +130,9 @@ def markdown(rows: list[dict[str, Any]], summary: list[dict[str, Any]], cmd: str
     lines = [
         "# Aim-discretisation gap: proven MILP optima refined off the candidate aims",
         "",
-        f"Produced by `{cmd}`. Relative gain = (refined - optimum) / optimum of the evaluated",
-        "objective; statistics over the instances the MILP proved optimal. The refinement is a",
+        f"Produced by `{cmd}`.",
+        "Relative gain = (refined - optimum) / optimum of the evaluated objective;",
+        "statistics over the instances the MILP proved optimal. The refinement is a",
         "compass search of each aim inside its FOR (searchopt/refine.py), every trial scored by",
         "`evaluate` (cells credited by centre-in-FOV, particles at their predicted positions).",
         "",
@@ -158,10 +168,14 @@ def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--time-limit", type=float, default=60.0, help="MILP limit per instance (s)")
     ap.add_argument("--gap-seeds", type=int, default=0, help="seeds of the run instances")
-    ap.add_argument("--out", type=Path, default=ROOT / "experiments" / "results" / "aim-gap")
+    ap.add_argument("--gap-scenarios", nargs="+", default=["small", "paper"], metavar="NAME")
+    ap.add_argument("--no-library", action="store_true", help="run instances only")
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
     args = ap.parse_args(argv)
     budget = Budget(time_limit=args.time_limit, threads=1)
-    todo = library() + (gap_instances(args.gap_seeds) if args.gap_seeds else [])
+    todo = [] if args.no_library else library()
+    if args.gap_seeds:
+        todo += gap_instances(args.gap_seeds, args.gap_scenarios)
     rows = []
     for name, group, pr in todo:
         rows.append(measure(name, group, pr, budget))
@@ -170,7 +184,10 @@ def main(argv: list[str] | None = None) -> None:
     cmd = (
         "PYTHONPATH=. python benchmarks/aim_gap.py"
         + (f" --time-limit {args.time_limit:g}" if args.time_limit != 60.0 else "")
+        + (" --no-library" if args.no_library else "")
         + (f" --gap-seeds {args.gap_seeds}" if args.gap_seeds else "")
+        + (f" --gap-scenarios {' '.join(args.gap_scenarios)}" if args.gap_seeds else "")
+        + (f" --out {shown(args.out)}" if args.out != DEFAULT_OUT else "")
     )
     args.out.mkdir(parents=True, exist_ok=True)
     doc = {
