@@ -3,10 +3,12 @@ against values worked out by hand on tiny frames."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
 import pytest
 
-from searchopt.experiments import pairs
+from searchopt.experiments import load_spec, pairs
 
 T2, T1 = 4.302652729749464, 12.706204736174698  # Student t 0.975 quantiles, 2 and 1 dof
 
@@ -119,3 +121,32 @@ def test_sections_need_two_planners() -> None:
     assert sec is not None
     assert list(sec.blocks[1]["coupled gap"]) == ["0.5000", "0.0000"]
     assert list(sec.blocks[1]["coupled optimal"]) == [0.0, 1.0]
+
+
+SPECS = Path(__file__).resolve().parents[1] / "experiments" / "specs"
+
+
+def test_optimal_pays_specs_cover_issue_10_part_4() -> None:
+    """The committed specs ask what the issue asks: >= 30 seeds, exact against the heuristics at
+    small M = 1..4 and paper M = 1..2, l = 1..4, gaps along exact and coupled runs."""
+    specs = {p.stem: load_spec(p) for p in sorted(SPECS.glob("optimal-pays*.toml"))}
+    assert set(specs) >= {"optimal-pays", "optimal-pays-horizon", "optimal-pays-paper"}
+
+    def axis(name: str, key: str) -> set[object]:
+        return {t.factors[key] for t in specs[name].tasks}
+
+    for name, spec in specs.items():
+        assert len(axis(name, "seed")) >= 30, name
+        assert {t.payload["budget"]["threads"] for t in spec.tasks} == {1}, name
+    small, horizon, paper = "optimal-pays", "optimal-pays-horizon", "optimal-pays-paper"
+    assert axis(small, "agents") == {1, 2, 3, 4}
+    assert {"exact-milp", "exact-cpsat", "coupled", "decoupled", "sequential-exact"} <= axis(
+        small, "planner"
+    )
+    assert axis(horizon, "override.planner.horizon") == {1, 2, 3, 4}
+    assert {"exact-milp", "coupled"} <= axis(horizon, "planner")
+    assert axis(paper, "agents") == {1, 2} and {"exact-milp", "coupled"} <= axis(paper, "planner")
+    assert axis(paper, "scenario") == {"paper"}
+    gaps = specs["optimal-pays-gaps"]
+    assert gaps.kind == "gap" and axis("optimal-pays-gaps", "planner") == {"coupled", "exact-milp"}
+    assert "milp" in gaps.tasks[0].payload["solvers"]
