@@ -57,25 +57,28 @@ def test_gap_by_run_by_hand() -> None:
     gf = pd.DataFrame(
         {
             "setting": "small.toml",
-            "planner": ["coupled"] * 4 + ["exact-milp"] * 2,
+            "task_id": ["a", "a", "b", "b", "b", "c", "c", "d", "e"],
+            "planner": ["coupled"] * 5 + ["exact-milp"] * 4,
             "agents": 1,
-            "ref": [1.0, 2.0, 4.0, 1.0, 1.0, 1.0],
-            "proven": [True, True, True, False, True, True],
-            "obj:coupled": [0.9, 2.0, 3.0, 0.0, 1.0, 0.5],
+            "ref": [1.0, 2.0, 4.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+            "proven": [True, True, True, True, False, True, True, True, True],
+            "obj:coupled": [0.9, 2.0, 3.0, 0.95, 0.0, 1.0, 0.5, 0.8, 0.9],
         }
     )
     df = pairs.gap_by_run(gf, ["coupled"]).set_index("run planner")
-    # coupled runs: gaps 0.1, 0, 0.25 (the unproven instance is left out)
+    # coupled runs: a has gaps 0.1, 0; b has 0.25, 0.05 (its unproven instance is left out).
+    # Equal counts: the interval is the t-interval of the run means 0.05, 0.15
     c = df.loc["coupled"]
-    var = ((0.1 - 0.35 / 3) ** 2 + (0.35 / 3) ** 2 + (0.25 - 0.35 / 3) ** 2) / 2
-    assert c["proven instances"] == 3 and c["coupled gap"] == pytest.approx(0.35 / 3)
-    assert c["coupled h"] == pytest.approx(T2 * (var / 3) ** 0.5)
-    assert c["coupled optimal"] == pytest.approx(1 / 3)
-    # exact-milp runs: gaps 0, 0.5: mean 0.25, sd sqrt(0.125), half-width t_1 * sd / sqrt(2)
+    assert (c["runs"], c["proven instances"]) == (2, 4)
+    assert c["coupled gap"] == pytest.approx(0.1)
+    assert c["coupled h"] == pytest.approx(T1 * 0.05)
+    assert c["coupled optimal"] == pytest.approx(1 / 4)
+    # exact-milp runs: c has gaps 0, 0.5; d 0.2; e 0.1: mean 0.8 / 4 = 0.2; residuals
+    # (sum - 0.2 n) / (4/3) = 0.075, 0, -0.075 with sd 0.075 over 3 runs
     e = df.loc["exact-milp"]
-    assert e["coupled gap"] == pytest.approx(0.25)
-    assert e["coupled h"] == pytest.approx(T1 * 0.125**0.5 / 2**0.5)
-    assert e["coupled optimal"] == pytest.approx(0.5)
+    assert e["coupled gap"] == pytest.approx(0.2)
+    assert e["coupled h"] == pytest.approx(T2 * 0.075 / 3**0.5)
+    assert e["coupled optimal"] == pytest.approx(0.25)
 
 
 def _tasks(planners: list[str]) -> pd.DataFrame:

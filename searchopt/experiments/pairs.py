@@ -151,17 +151,24 @@ def gap_by_run(gf: pd.DataFrame, heuristics: list[str]) -> pd.DataFrame:
     (``<h> h``) and the share of instances where its plan is optimal, gap <= 1e-6
     (``<h> optimal``).
 
+    The instances of one run (its planning calls) are not independent, so the interval is taken
+    over runs: each run's mean gap is one observation (the mean itself weighs every instance).
     ``gf`` is :func:`~.analysis.gap_frame` with the task factors setting, planner, agents.
     """
     p = gf[gf["proven"]]
     rows = []
     for (setting, planner, m), g in p.groupby(["setting", "planner", "agents"], sort=True):
         row: dict[str, Any] = {"setting": setting, "run planner": planner, "M": int(m)}
-        row["proven instances"] = len(g)
+        row["runs"], row["proven instances"] = g["task_id"].nunique(), len(g)
         for h in heuristics:
-            gap = ((g["ref"] - g[f"obj:{h}"]) / g["ref"]).to_numpy(float)
-            row[f"{h} gap"], row[f"{h} h"] = stats.mean_ci(gap)
-            row[f"{h} optimal"] = float(np.mean(gap <= 1e-6))
+            gap = (g["ref"] - g[f"obj:{h}"]) / g["ref"]
+            per_run = gap.groupby(g["task_id"]).agg(["sum", "count"])
+            mean = float(gap.mean())
+            # the interval of the ratio estimator sum / count over runs (delta method)
+            resid = (per_run["sum"] - mean * per_run["count"]) / per_run["count"].mean()
+            _, half = stats.mean_ci(resid.to_numpy(float))
+            row[f"{h} gap"], row[f"{h} h"] = mean, half
+            row[f"{h} optimal"] = float(np.mean(gap.to_numpy(float) <= 1e-6))
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -183,7 +190,8 @@ def gap_run_section(tables: dict[str, pd.DataFrame]) -> Section | None:
     s = Section("Gaps along each planner's runs")
     s.blocks.append(
         "The HorizonProblems met at the listed planning calls of runs flown by each planner, "
-        "solved by every solver: mean relative gap to the proven optimum with a 95% t-interval, "
+        "solved by every solver: mean relative gap to the proven optimum with a 95% interval "
+        "over runs (the instances of one run are not independent), "
         "and the share of instances where the heuristic's plan is optimal (gap <= 1e-6). Set "
         "these beside the paired mission differences of the mission report to see how a "
         "per-horizon gap turns into mission reward."
