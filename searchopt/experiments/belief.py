@@ -77,10 +77,12 @@ def discretisation_section(mission: pd.DataFrame, tasks: pd.DataFrame) -> Sectio
     s.blocks.append(
         "The same seeds flown with the truth uniform inside its grid cell (the world) and at the "
         "cell's centre (what the belief's hypothesis assumes): same draws, same plans, so the "
-        "arms differ only in whether a look detects. 'centre - uniform' is the paired "
-        "difference of the fraction of runs that detected, with its 95% t-interval: the "
-        "detection probability the point model's credit assignment costs (positive) or "
-        "over-states (negative) for a target that is really anywhere in its cell."
+        "arms differ only in whether a look detects. The belief is exact for the centre arm. "
+        "'centre - uniform' is the paired difference of the fraction of runs that detected, "
+        "with its 95% t-interval: negative when a target that is really anywhere in its cell "
+        "is found more often than the point model credits (a FOV also covers parts of "
+        "neighbour cells, which get no credit), positive when less often (a credited cell's "
+        "corners lie outside the FOV)."
     )
     if not len(f):
         s.blocks.append("No setting ran both arms.")
