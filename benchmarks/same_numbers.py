@@ -3,7 +3,9 @@
     PYTHONPATH=CHECKOUT python benchmarks/same_numbers.py OUT.json [--seeds 10]
     python benchmarks/same_numbers.py --compare BEFORE.json AFTER.json
 
-The first form runs static-lattice, decoupled and coupled at M = 1..4 on paper.toml for each seed
+The first form runs static-lattice, decoupled and coupled at M = 1..4 on the paper scenario as it
+was before the calibration of issue 10 (tests/data/paper-pinned.toml) for
+each seed
 and writes every run's metrics (wall-clock fields dropped); the second says whether two such
 files agree run for run and prints the Table 2 means. It works with the Simulator of before the
 World/snapshot split (`Simulator(...).run()` returning a dict) and with today's `simulate`.
@@ -17,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 PLANNERS = ("static-lattice", "decoupled", "coupled")
-SCENARIO = Path(__file__).resolve().parents[1] / "experiments" / "scenarios" / "paper.toml"
+SCENARIO = Path(__file__).resolve().parents[1] / "tests" / "data" / "paper-pinned.toml"
 
 
 def _runner() -> Any:

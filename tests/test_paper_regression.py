@@ -3,6 +3,7 @@
 The values were recorded with ``python -m searchopt simulate experiments/scenarios/paper.toml
 --json --no-progress --seed S --planner P`` at commit 4dd0443, before the sensing kernel and the
 heuristic speed-ups (issues 6 and 9); a refactoring or a faster heuristic must reproduce them.
+They run on ``tests/data/paper-pinned.toml``, the paper scenario as it was then.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ PINNED = {
 
 @pytest.mark.parametrize(("planner", "seed"), sorted(PINNED))
 def test_paper_metrics_pinned(planner: str, seed: int) -> None:
-    cmd = [sys.executable, "-m", "searchopt", "simulate", "experiments/scenarios/paper.toml"]
+    cmd = [sys.executable, "-m", "searchopt", "simulate", "tests/data/paper-pinned.toml"]
     cmd += ["--json", "--no-progress", "--seed", str(seed), "--planner", planner]
     out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=True).stdout
     m = json.loads(out)

@@ -17,6 +17,7 @@ from searchopt.world import snapshot
 
 SMALL = scenario_path("small")
 REGRESSION = Path(__file__).parent / "data" / "regression_metrics.json"
+PINNED_PAPER = Path(__file__).parent / "data" / "paper-pinned.toml"  # paper.toml before issue 10
 
 
 @pytest.fixture(scope="module")
@@ -181,7 +182,7 @@ def test_same_numbers_as_before_the_pipeline(small):
 @pytest.mark.parametrize("planner", ["coupled", "decoupled", "static-lattice"])
 def test_same_numbers_as_before_paper_scale(planner):
     want = json.loads(REGRESSION.read_text())[f"paper/{planner}/4/0"]
-    got = simulate(load_scenario(scenario_path("paper")), planner, 4, 0).metrics()
+    got = simulate(load_scenario(PINNED_PAPER), planner, 4, 0).metrics()
     got.pop("replan_ms_median")
     assert got.pop("replans_optimal") == 0  # a heuristic proves no horizon optimal
     assert got == want
