@@ -9,8 +9,10 @@ the target directory and moved into place, so a failed run never leaves a partia
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
+import os
 import re
 import sys
 import traceback
@@ -579,6 +581,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"{PROG}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (`... --json | head`): stop quietly, as cat does
+        with contextlib.suppress(OSError, AttributeError):  # a stdout that is no file
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except Exception as e:  # noqa: BLE001 - the one place every other failure is turned into a line
         if args.debug:
             traceback.print_exc()

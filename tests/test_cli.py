@@ -296,3 +296,22 @@ def test_simulate_snapshot_at(tmp_path: Path, capsys: pytest.CaptureFixture[str]
     assert code == 0, err
     assert (out / "snapshot.png").read_bytes()[:8] == PNG
     assert_bad(capsys, ["simulate", SMALL, "--snapshot-at", "-5"], "--snapshot-at")
+
+
+def test_a_closed_pipe_is_not_an_error(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """`searchopt ... --json | head -c 1`: when the reader leaves, exit 141 without a line."""
+
+    class Closed:
+        def write(self, s: str) -> int:
+            raise BrokenPipeError(32, "Broken pipe")
+
+        def flush(self) -> None:
+            raise BrokenPipeError(32, "Broken pipe")
+
+    spec = "experiments/specs/smoke-mission.toml"
+    monkeypatch.chdir(Path(__file__).parents[1])
+    monkeypatch.setattr("sys.stdout", Closed())
+    assert main(["experiment", spec, "--dry-run", "--json"]) == 141
+    assert "error" not in capsys.readouterr().err
