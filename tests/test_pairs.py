@@ -108,6 +108,11 @@ def test_sections_need_two_planners() -> None:
     )
     one = mi[mi["planner"] == "coupled"]
     assert pairs.mission_pairs({"mission": one, "tasks": tasks}) is None
+    # two planners that never flew the same seed: a section that says so, not a crash
+    apart = mi[mi["planner"].isin(["coupled", "decoupled"])]
+    apart = apart.assign(seed=apart["seed"] + 10 * (apart["planner"] == "decoupled"))
+    sec = pairs.mission_pairs({"mission": apart, "tasks": tasks})
+    assert sec is not None and "nothing to pair" in sec.blocks[-1]
     inst = pd.DataFrame(
         {
             "task_id": ["t0", "t0"],

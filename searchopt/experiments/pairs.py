@@ -103,6 +103,9 @@ def mission_pairs(tables: dict[str, pd.DataFrame]) -> Section | None:
         f"{ref}'s mean; above / equal / below counts the seeds. An interval that holds 0 is no "
         "evidence either way at this number of seeds."
     )
+    if not len(df):  # e.g. every planner flew its own seeds
+        s.blocks.append(f"No seed was flown by {ref} and another planner: nothing to pair.")
+        return s
     s.blocks.append(_shown(df, ref))
     if "replans_optimal" in mi:
         pr = mi.groupby(["setting", "planner", "agents"], sort=True)[["replans_optimal", "replans"]]
