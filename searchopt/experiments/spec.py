@@ -261,8 +261,8 @@ def _run_tasks(p: Path, base: Path, model: SpecModel) -> list[Task]:
             raise InputError(p, f"grid.variants[{j}].set", f"{both[0]} is also in grid.overrides")
     tasks = []
     budget = model.budget.model_dump()
-    for (rel, sc, sc_hash), over, var in itertools.product(scen, combos, variants):
-        field = "grid.overrides" if var is None else f"grid.variants[{variants.index(var)}].set"
+    for (rel, sc, sc_hash), over, (j, var) in itertools.product(scen, combos, enumerate(variants)):
+        field = "grid.overrides" if var is None else f"grid.variants[{j}].set"
         try:
             sco = apply_overrides(sc, {**over, **(var.set if var is not None else {})})
         except KeyError as e:

@@ -490,10 +490,10 @@ class Trace:
             _, inc, bnd = self.points[-1]
             if incumbent <= inc and bound >= bnd - 1e-3 * abs(bnd):
                 return
-        self.points.append((max(tp - self.origin, 0.0), float(incumbent), float(bound)))
+        self.close(tp, incumbent, bound)
 
     def close(self, tp: float, incumbent: float, bound: float) -> None:
-        """The final point, always recorded (the curve runs to the end of the solve)."""
+        """A point, unconditionally: the final one (the curve runs to the end of the solve)."""
         self.points.append((max(tp - self.origin, 0.0), float(incumbent), float(bound)))
 
 
@@ -560,10 +560,12 @@ def _optimise(
             )
         before = (bound, best_ev.objective)
         events: list[Event] = getattr(backend, "events", [])
+        scored: Array | None = None  # the final solution is mostly the last one reported
         for tp, values, b in [*events, (time.perf_counter(), res.values, res.bound)]:
             if b is not None and math.isfinite(b):
                 bound = min(bound, md.rate_bound(lam, b) if md.rate else b)
-            if values is not None:
+            if values is not None and not (scored is not None and np.array_equal(values, scored)):
+                scored = values
                 plan = md.decode(values)
                 ev = evaluate(pr, plan)
                 if ev.objective > best_ev.objective:
