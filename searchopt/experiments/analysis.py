@@ -18,12 +18,9 @@ import numpy as np
 import pandas as pd
 
 from . import belief, calibration, stats
+from .calibration import PAPER_CDP, PAPER_RATIO, PAPER_T, km_rmst
 from .report import Figure, Section, runs_table, spec_block
 
-# Collins, Riehl & Vegdahl (2007): Table 1 mean T* (s) per M, Table 2 final CDP at M = 4
-PAPER_T = {1: 1592.0, 2: 1181.0, 3: 975.0, 4: 931.0}
-PAPER_RATIO = {1: 1.0, 2: 0.74, 3: 0.61, 4: 0.58}
-PAPER_CDP = {"static-lattice": 0.32, "decoupled": 0.75, "coupled": 0.78}
 JOINT = ("milp", "cpsat")
 FIXED = "@coupled-routes"
 GAP_FLOOR = 1e-7  # the progress plots' log scale: below the solvers' gap tolerance (1e-6)
@@ -163,9 +160,7 @@ def _table1(mi: pd.DataFrame) -> Section:
     rows = []
     for (setting, planner, m), g in _groups(mi, ["setting", "planner", "agents"]):
         det = g["detected"].astype(bool).to_numpy()
-        t = np.where(det, g["t_detect_s"].fillna(0).to_numpy(float), g["mission_s"].to_numpy(float))
-        tau = float(g["mission_s"].max())
-        r, rh = stats.rmst(t, det, tau)
+        r, rh = km_rmst(g)
         md, mh = stats.mean_ci(g.loc[det, "t_detect_s"].to_numpy(float))
         rows.append(
             {

@@ -29,18 +29,13 @@ def applies(tasks: pd.DataFrame) -> bool:
 def discretisation_frame(mission: pd.DataFrame, tasks: pd.DataFrame) -> pd.DataFrame:
     """Per setting (every factor but the truth placement and the seed), planner and M: the
     detected fraction in each arm over the seeds both ran, and the paired difference."""
+    from .analysis import _settings  # analysis imports this module
+
+    # the setting of a pair: every factor but the truth placement (and planner, M, seed)
     t = tasks.rename(columns={"id": "task_id"})
-    other = [
-        c
-        for c in t.columns
-        if (c.startswith("override.") or c in ("variant", "scenario_file")) and c != FACTOR
-    ]
+    t = t.assign(setting=_settings(tasks.drop(columns=FACTOR)))
     mi = mission.drop(columns=[c for c in ("planner", "agents", "seed") if c in mission])
-    mi = mi.merge(t[["task_id", FACTOR, "planner", "agents", "seed", *other]], on="task_id")
-    label = pd.Series("", index=mi.index)
-    for c in other:
-        label = label + c.removeprefix("override.") + "=" + mi[c].astype(str) + " "
-    mi["setting"] = label.str.strip()
+    mi = mi.merge(t[["task_id", FACTOR, "setting", "planner", "agents", "seed"]], on="task_id")
     rows: list[dict[str, Any]] = []
     for (setting, planner, m), g in mi.groupby(["setting", "planner", "agents"], sort=True):
         arms = {

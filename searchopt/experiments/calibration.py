@@ -26,10 +26,22 @@ import pandas as pd
 from . import stats
 from .report import Figure, Section
 
-PAPER_RATIO = {2: 0.74, 3: 0.61, 4: 0.58}
+# Collins, Riehl & Vegdahl (2007): Table 1 mean T* (s) per M, Table 2 final CDP at M = 4
+PAPER_T = {1: 1592.0, 2: 1181.0, 3: 975.0, 4: 931.0}
+PAPER_RATIO = {1: 1.0, 2: 0.74, 3: 0.61, 4: 0.58}
 PAPER_CDP = {"static-lattice": 0.32, "decoupled": 0.75, "coupled": 0.78}
 TABLE2 = tuple(PAPER_CDP)
+TEAMS = (2, 3, 4)  # the Table 1 ratios a setting is fitted on (M = 1 is 1 by definition)
 RATIO_TOL = 0.05
+
+
+def km_rmst(runs: pd.DataFrame) -> tuple[float, float]:
+    """The Kaplan-Meier restricted mean of T* up to the mission length, with the half-width of
+    its 95% interval: a run that never detects is censored at the mission's end (Table 1)."""
+    det = runs["detected"].astype(bool).to_numpy()
+    t_end = runs["mission_s"].to_numpy(float)
+    t = np.where(det, runs["t_detect_s"].fillna(0).to_numpy(float), t_end)
+    return stats.rmst(t, det, float(t_end.max()))
 
 
 def model_rmst(cdp: pd.DataFrame) -> pd.Series:
@@ -56,25 +68,28 @@ def fit_frame(mi: pd.DataFrame, cdp: pd.DataFrame | None) -> pd.DataFrame:
     mi = mi.copy()
     if cdp is not None and len(cdp):
         mi["model_rmst"] = mi["task_id"].map(model_rmst(cdp))
+    from .pairs import paired_diffs  # pairs imports analysis, which imports this module
+
+    # decoupled - coupled at M = 4, paired by seed
+    paired = paired_diffs(mi[mi["agents"] == 4], "coupled").set_index(["setting", "planner"])
     rows = []
     for setting, g in mi.groupby("setting", sort=True):
         row: dict[str, Any] = {"setting": setting}
         four = g[g["agents"] == 4]
-        by = {p: four[four["planner"] == p].set_index("seed")["reward"] for p in TABLE2}
         for p in TABLE2:
-            row[p], row[f"{p}_h"] = stats.mean_ci(by[p].to_numpy(float))
+            row[p], row[f"{p}_h"] = stats.mean_ci(four.loc[four["planner"] == p, "reward"])
         row["static/coupled"] = row["static-lattice"] / row["coupled"]
-        both = by["coupled"].index.intersection(by["decoupled"].index)
-        d = (by["coupled"][both] - by["decoupled"][both]).to_numpy(float)
-        gain, gain_h = stats.mean_ci(d)
-        row["gain"] = gain / row["decoupled"] if row["decoupled"] else math.nan
-        row["gain_h"] = gain_h / row["decoupled"] if row["decoupled"] else math.nan
+        row["gain"] = row["gain_h"] = math.nan
+        if (setting, "decoupled") in paired.index and row["decoupled"]:
+            d = paired.loc[(setting, "decoupled")]
+            row["gain"] = -float(d["mean diff"]) / row["decoupled"]
+            row["gain_h"] = 0.5 * float(d["hi"] - d["lo"]) / row["decoupled"]
         co = g[g["planner"] == "coupled"]
         for col, tag in (("model_rmst", "model"), ("km", "km")):
             base = _rmst(co[co["agents"] == 1], col)
-            for m in PAPER_RATIO:
+            for m in TEAMS:
                 row[f"r{m}_{tag}"] = _rmst(co[co["agents"] == m], col) / base
-        dev = [abs(row[f"r{m}_model"] - PAPER_RATIO[m]) for m in PAPER_RATIO]
+        dev = [abs(row[f"r{m}_model"] - PAPER_RATIO[m]) for m in TEAMS]
         row["t1_dev"] = max(dev) if all(np.isfinite(dev)) else math.nan
         s, dd, c = (row[p] for p in TABLE2)
         row["t2_ok"] = bool(
@@ -90,9 +105,7 @@ def _rmst(g: pd.DataFrame, col: str) -> float:
         return math.nan
     if col == "model_rmst":
         return float(g["model_rmst"].mean()) if "model_rmst" in g else math.nan
-    det = g["detected"].astype(bool).to_numpy()
-    t = np.where(det, g["t_detect_s"].fillna(0).to_numpy(float), g["mission_s"].to_numpy(float))
-    return stats.rmst(t, det, float(g["mission_s"].max()))[0]
+    return km_rmst(g)[0]
 
 
 def applies(mi: pd.DataFrame) -> bool:
@@ -124,7 +137,7 @@ def fit_section(mi: pd.DataFrame, cdp: pd.DataFrame | None, fig: Any, plt: Any) 
         cols[p] = [_pm(a, b) for a, b in zip(f[p], f[f"{p}_h"], strict=True)]
     cols["static/coupled"] = f["static/coupled"].round(3)
     cols["gain"] = gain
-    for m in PAPER_RATIO:
+    for m in TEAMS:
         pairs = zip(f[f"r{m}_model"], f[f"r{m}_km"], strict=True)
         cols[f"ratio M={m}"] = [f"{a:.3f} [{b:.2f}]" for a, b in pairs]
     cols["max ratio dev"] = f["t1_dev"].round(3)
@@ -156,7 +169,7 @@ def _plot(f: pd.DataFrame, fig: Any, plt: Any) -> Figure:
     ax[1].axvline(4.0, color="k", ls=":", lw=1)
     ax[1].axvline(0.0, color="0.6", lw=0.8)
     ax[1].set_xlabel("coupled over decoupled, M = 4 (%; dotted: paper)")
-    for k, m in enumerate(PAPER_RATIO):
+    for k, m in enumerate(TEAMS):
         ax[2].plot(
             f[f"r{m}_model"], y + 0.2 * (k - 1), "o", ms=4, color=f"C{k + 3}", label=f"M = {m}"
         )
