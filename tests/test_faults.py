@@ -68,6 +68,16 @@ def _wait_for(path: Path, p: subprocess.Popen[str], timeout: float = 120.0) -> N
         time.sleep(0.05)
 
 
+def _wait_for_lock(out: Path, p: subprocess.Popen[str], timeout: float = 120.0) -> None:
+    """Until the run in ``p`` holds the lock on ``out`` (taken once its handlers are in place),
+    instead of a fixed sleep that a loaded machine can outlast during the imports."""
+    t0 = time.monotonic()
+    while f"@{lock_name(out)}" not in Path("/proc/net/unix").read_text():
+        assert p.poll() is None, p.communicate()
+        assert time.monotonic() - t0 < timeout, "the run never took its lock"
+        time.sleep(0.05)
+
+
 @pytest.mark.parametrize(
     ("solver", "sig"),
     [("milp", signal.SIGINT), ("cpsat", signal.SIGINT), ("milp", signal.SIGTERM)],
@@ -102,7 +112,8 @@ def test_signal_during_simulate_writes_nothing_and_exits_130(
 ) -> None:
     out, sc = tmp_path / "run", long_mission
     p = _start(["simulate", str(sc), "--out", str(out), "--no-progress"])
-    time.sleep(6.0)  # imports and the first replans: the mission is under way
+    _wait_for_lock(out, p)  # past the imports: the command's signal handlers are in place
+    time.sleep(1.0)  # the first replans: the mission is under way
     assert p.poll() is None
     t0 = time.monotonic()
     p.send_signal(signal.SIGINT)
@@ -138,10 +149,7 @@ def test_second_run_into_a_directory_in_use_is_refused(
     sc = long_mission
     p = _start(["simulate", str(sc), "--out", str(out), "--no-progress", "--json"])
     try:
-        t0 = time.monotonic()
-        while f"@{lock_name(out)}" not in Path("/proc/net/unix").read_text():
-            assert time.monotonic() - t0 < 60 and p.poll() is None
-            time.sleep(0.05)
+        _wait_for_lock(out, p)
         code = main(["simulate", str(SMALL), "--out", str(out), "--no-progress"])
         err = capsys.readouterr().err
         assert code == 2 and f"{out}: --out: in use by another searchopt run" in err
