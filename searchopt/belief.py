@@ -129,8 +129,14 @@ class Motion:
 
 def _fold(x: Array, hi: float) -> Array:
     """Reflect coordinates into [0, hi] (any number of bounces)."""
-    y = np.mod(x, 2 * hi)
-    return np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
+    # the fold is the identity on (0, hi] bit for bit (fmod of 0 < x < 2 hi is x), and most
+    # coordinates are inside: fold only the others (0 itself too: mod turns -0.0 into +0.0)
+    out = np.array(x, float)
+    away = ~((out > 0.0) & (out <= hi))
+    if away.any():
+        y = np.mod(out[away], 2 * hi)
+        out[away] = np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
+    return out
 
 
 @dataclass

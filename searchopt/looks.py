@@ -12,11 +12,12 @@ from __future__ import annotations
 import weakref
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from typing import Any
 
 import numpy as np
 
+from .belief import GridSpec
 from .problem import HorizonProblem
 from .sensor import TOL, within
 
@@ -50,6 +51,12 @@ class LookTable:
         """Slots of route r of agent a, in epoch order."""
         nodes = self.problem.routes(a)[r].nodes
         return np.concatenate([self.node_slots[a][n] for n in nodes])
+
+    def slot_cands(self, slots: Array) -> Array:
+        """Candidate ids of the given slots, slot by slot."""
+        slots = np.asarray(slots, int)
+        lo, n = self.slot_ptr[slots], np.diff(self.slot_ptr)[slots]
+        return np.arange(int(n.sum())) + np.repeat(lo - (np.cumsum(n) - n), n)
 
     def covered(self, c: int) -> Array:
         return self.cov_el[self.cov_ptr[c] : self.cov_ptr[c + 1]]
@@ -263,6 +270,36 @@ def _particle_pairs(
     return i[keep], pr.n_cells + live[j[keep]]
 
 
+@lru_cache(maxsize=8)
+def _cell_discs(grid: GridSpec, radius: float) -> tuple[Array, Array]:
+    """CSR (ptr, cells) of the cells within ``radius`` of each cell centre: geometry only, so
+    one table serves every look table on this grid."""
+    i, c = grid.cells_within(grid.centres(), radius)
+    ptr = np.concatenate([[0], np.cumsum(np.bincount(i, minlength=grid.n))])
+    ptr.setflags(write=False)
+    c.setflags(write=False)
+    return ptr, c
+
+
+def _fov_cells(
+    pr: HorizonProblem, aims: Array, rep: Array, n_cell: int, ci: Array, radius: float
+) -> tuple[Array, Array]:
+    """Pairs (index into rep, cell) with the cell centre within ``radius`` of aims[rep].
+
+    Candidates 0..n_cell-1 aim at the centre of cell ci[...]: their pairs are read from
+    :func:`_cell_discs` (the same test on the same centres); the cloud-centre aims are tested.
+    """
+    at_cell = rep < n_cell
+    k = np.flatnonzero(at_cell)
+    ptr, disc = _cell_discs(pr.grid, radius)
+    cell = ci[rep[k]]
+    n = ptr[cell + 1] - ptr[cell]
+    cj = disc[np.arange(int(n.sum())) + np.repeat(ptr[cell] - (np.cumsum(n) - n), n)]
+    o = np.flatnonzero(~at_cell)
+    lo, co = pr.grid.cells_within(aims[rep[o]], radius)
+    return np.concatenate([np.repeat(k, n), o[lo]]), np.concatenate([cj, co])
+
+
 def _all_slots(pr: HorizonProblem) -> tuple[Array, Array, Array, Array, Array]:
     """Every slot of every node of every agent: (agent, node, epoch, UAV position), and the
     pointer from each node (numbered agent by agent) to its run of slots."""
@@ -339,7 +376,7 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     uniq, inv = np.unique(key, return_inverse=True)
     rep = np.zeros(len(uniq), int)
     rep[inv] = np.arange(len(cs))  # one candidate standing for each distinct key
-    li, cj = pr.grid.cells_within(aims[rep], s.r_fov)
+    li, cj = _fov_cells(pr, aims, rep, len(si), ci, s.r_fov)
     pi, pj = _particle_pairs(pr, ep_c[rep], aims[rep], s.r_fov)
     ru, cu = np.concatenate([li, pi]), np.concatenate([cj, pj])
     w = pr.weights

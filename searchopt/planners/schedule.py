@@ -35,12 +35,14 @@ def greedy_slots(
     """Chronological greedy over ``slots`` (u updated in place): best feasible task per epoch."""
     ch = np.full(len(slots), -1)
     acc = 0.0
+    slew = lt.problem.sensor.slew_km
     for k, s in enumerate(slots):
         lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
         if hi == lo:
             continue
         g = lt.gains(u, lo, hi)
-        g[~_feasible(lt, lo, hi, last, int(lt.slot_epoch[s]) - last_e)] = -1.0
+        if slew is not None and last is not None:  # else every task is feasible
+            g[~_feasible(lt, lo, hi, last, int(lt.slot_epoch[s]) - last_e)] = -1.0
         j = int(np.argmax(g))
         if g[j] > 0:
             c = lo + j
@@ -87,14 +89,8 @@ def assignment_applies(lt: LookTable, slots: Array) -> bool:
         return False
     if len(slots) == 0:  # no epoch: the empty schedule is trivially exact
         return True
-    lo, hi = int(lt.slot_ptr[slots[0]]), int(lt.slot_ptr[slots[-1] + 1])
-    ptr = lt.cov_ptr
-    counts = (
-        np.concatenate([np.diff(ptr[lt.slot_ptr[s] : lt.slot_ptr[s + 1] + 1]) for s in slots])
-        if hi > lo
-        else np.zeros(0)
-    )
-    return bool(np.all(counts == 1))
+    c = lt.slot_cands(slots)
+    return bool(np.all(lt.cov_ptr[c + 1] - lt.cov_ptr[c] == 1))
 
 
 def assignment(lt: LookTable, slots: Array, u0: Array) -> tuple[float, Array]:
