@@ -18,6 +18,7 @@ import json
 import os
 import platform
 import statistics
+import time
 from pathlib import Path
 from typing import Any
 
@@ -38,7 +39,11 @@ BACKENDS: dict[str, Any] = {
 def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) -> dict[str, Any]:
     row: dict[str, Any] = {}
     for name in backends:
-        runs = [BACKENDS[name](pr, budget) for _ in range(repeat)]
+        runs, cpu = [], []
+        for _ in range(repeat):
+            c0 = time.process_time()  # all threads of the process: CP-SAT's workers too
+            runs.append(BACKENDS[name](pr, budget))
+            cpu.append(time.process_time() - c0)
         row[name] = {
             "status": [r.status for r in runs],
             "objective": runs[-1].objective,
@@ -46,6 +51,7 @@ def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) 
             "build_s": statistics.median(r.build_s for r in runs),
             "solve_s": statistics.median(r.solve_s for r in runs),
             "wall_s": statistics.median(r.wall_s for r in runs),
+            "cpu_s": statistics.median(cpu),
         }
     if "milp" in row and "cpsat" in row:
         row["cpsat_over_milp"] = row["cpsat"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)

@@ -15,7 +15,6 @@ that bound and the evaluated objective agree within the tolerance (README, "CP-S
 from __future__ import annotations
 
 import math
-import os
 import time
 
 import numpy as np
@@ -31,6 +30,10 @@ Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 
 
+def _int_list(a: Array) -> str:
+    return ",".join(map(str, a.tolist()))
+
+
 class _Recorder(cp_model.CpSolverSolutionCallback):
     """Each improving solution as an :data:`~searchopt.models.common.Event` (unscaled values)."""
 
@@ -40,98 +43,123 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
 
     def on_solution_callback(self) -> None:
         b = self.b
-        v = np.fromiter(self.response_proto.solution, float)[: b.md.n]
-        v[b.md.kind == T] /= b.S
-        b.events.append((time.perf_counter(), v, b.unscale(self.best_objective_bound)))
+        b.events.append(
+            (
+                time.perf_counter(),
+                b.values(self.response_proto),
+                b.unscale(self.best_objective_bound),
+            )
+        )
 
 
 class CpsatBackend:
-    """A :class:`~searchopt.models.common.Backend` over CP-SAT."""
+    """A :class:`~searchopt.models.common.Backend` over CP-SAT.
+
+    The model is written as CP-SAT proto text in one parse (a Python call per variable and row
+    cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md).
+    Variable j of :class:`~searchopt.models.common.ModelData` is proto variable j.
+    """
 
     def __init__(self, md: ModelData, budget: Budget, hint: Array | None = None) -> None:
         self.md, self.budget = md, budget
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
         self.S = SCALE / (big if big > 0 else 1.0)
-        self.vs: list[cp_model.IntVar] = []
-        for j in range(md.n):
-            if md.kind[j] == T:
-                self.vs.append(self.m.new_int_var(0, int(math.ceil(self.S * md.ub[j])), f"t{j}"))
-            else:
-                v = self.m.new_bool_var(f"v{j}")
-                if md.ub[j] == 0:
-                    self.m.add(v == 0)
-                self.vs.append(v)
+        self.is_t = md.kind == T
+        ub = np.where(self.is_t, np.ceil(self.S * md.ub), md.ub).astype(np.int64)
+        text = [f"variables {{ domain: [0, {u}] }}" for u in ub.tolist()]
+        text.append(self._strategy(hint))
+        self.m.model_proto.merge_text_format("\n".join(text))
         self.add_rows(md.rows)
         self.err = 0.0
         self.events: list[Event] = []
-        # routes first (the LP is near-integral once they are fixed; README "Route branching"),
-        # each agent's hinted route before its others
+
+    def _strategy(self, hint: Array | None) -> str:
+        """Decision order: the routes first (the LP is near-integral once they are fixed; README
+        "Route branching"), each agent's hinted route before its others; then the tasks, hinted
+        ones first, then by single-look reward (a greedy dive). Putting the look values u last
+        (largest first) made no difference under LP branching."""
+        md = self.md
         zs = np.arange(md.z0, md.y0)
         pref = np.zeros(len(zs)) if hint is None else -hint[md.z0 : md.y0]
         order = zs[np.lexsort((pref, md.leaf_agent))]
-        # then the tasks: hinted ones first, then by their single-look reward (a greedy dive)
         gain = md.lt.gains(md.lt.w, 0, md.lt.n_cands)
         hx = np.zeros(len(gain)) if hint is None else hint[: md.lt.n_cands]
         xs = np.lexsort((-gain, -hx))
-        self.m.add_decision_strategy(
-            [self.vs[j] for j in order] + [self.vs[j] for j in xs],
-            cp_model.CHOOSE_FIRST,
-            cp_model.SELECT_MAX_VALUE,
+        exprs = " ".join(
+            f"exprs {{ vars: {j} coeffs: 1 }}" for j in np.concatenate([order, xs]).tolist()
+        )
+        return (
+            "search_strategy { variable_selection_strategy: CHOOSE_FIRST "
+            f"domain_reduction_strategy: SELECT_MAX_VALUE {exprs} }}"
         )
 
     def unscale(self, b: float) -> float:
         """A CP-SAT bound of the scaled objective as a bound of c.v (module docstring)."""
         return (b + self.err) / self.S
 
+    def values(self, response: cp_model.CpSolverResponse) -> Array:
+        """The unscaled solution vector of a CP-SAT response."""
+        v = np.fromiter(response.solution, np.float64)[: self.md.n]
+        v[self.is_t] /= self.S
+        return v
+
     def add_rows(self, rows: list[Row]) -> None:
-        kind = self.md.kind
+        kind, text = self.md.kind, []
         for idx, coef, lo, hi in rows:
             if kind[idx[0]] == T:  # t - sum a x <= b  ->  T - sum ceil(S a) x <= ceil(S b)
                 ic = np.concatenate([[1], np.floor(self.S * coef[1:])]).astype(np.int64)
-                lo_i, hi_i = -math.inf, float(math.ceil(self.S * hi))
+                lo_i, hi_i = cp_model.INT_MIN, int(math.ceil(self.S * hi))
             else:
                 ic = np.rint(coef).astype(np.int64)
-                lo_i, hi_i = lo, hi
-            e = cp_model.LinearExpr.weighted_sum([self.vs[j] for j in idx], ic.tolist())
-            if lo_i == hi_i:
-                self.m.add(e == int(hi_i))
-            else:
-                if not math.isinf(hi_i):
-                    self.m.add(e <= int(hi_i))
-                if not math.isinf(lo_i):
-                    self.m.add(e >= int(lo_i))
+                lo_i = cp_model.INT_MIN if math.isinf(lo) else int(lo)
+                hi_i = cp_model.INT_MAX if math.isinf(hi) else int(hi)
+            text.append(
+                f"constraints {{ linear {{ vars: [{_int_list(idx)}] coeffs: [{_int_list(ic)}] "
+                f"domain: [{lo_i}, {hi_i}] }} }}"
+            )
+        self.m.model_proto.merge_text_format("\n".join(text))
 
     def set_objective(self, c: Array) -> None:
-        is_t = self.md.kind == T
-        sc = np.where(is_t, c, self.S * c)
+        sc = np.where(self.is_t, c, self.S * c)
         ic = np.rint(sc)
-        self.err = float(np.maximum(sc - ic, 0.0)[~is_t].sum())
+        self.err = float(np.maximum(sc - ic, 0.0)[~self.is_t].sum())
         nz = np.flatnonzero(ic)
-        self.m.maximize(
-            cp_model.LinearExpr.weighted_sum(
-                [self.vs[j] for j in nz], ic[nz].astype(np.int64).tolist()
-            )
-        )
+        self.m.clear_objective()
+        obj = self.m.model_proto.objective
+        obj.vars.extend(nz.tolist())
+        obj.coeffs.extend((-ic[nz]).astype(np.int64).tolist())  # CP-SAT minimises: -max
+        obj.scaling_factor = -1.0
 
     def solve(
         self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
     ) -> Master:
-        self.m.clear_hints()
+        self.m.clear_hints()  # (a reference taken before a clear is detached from the model)
+        hint = self.m.model_proto.solution_hint
         if start is not None:
-            for j, (v, val) in enumerate(zip(self.vs, start, strict=True)):
-                self.m.add_hint(
-                    v, int(round(val * self.S)) if self.md.kind[j] == T else int(round(val))
-                )
+            hv = np.rint(np.where(self.is_t, start * self.S, start)).astype(np.int64)
+            hint.vars.extend(range(self.md.n))
+            hint.values.extend(hv.tolist())
         sol = cp_model.CpSolver()
         p = sol.parameters
-        p.num_workers = max(1, self.budget.threads or os.cpu_count() or 1)
-        # fitted to the model (benchmarks/results/exact-tried.md): the full LP relaxation
-        # (its bound is tight once the routes are fixed) and, on two workers, the route-first
-        # fixed search beside an LP worker instead of the default portfolio
+        p.num_workers = self.budget.threads or 1
+        # fitted to the model (benchmarks/results/exact-tried.md, "CP-SAT"): one worker by
+        # default, branching on the LP solution (the LP is near-integral once the routes are
+        # fixed, so its dives find the optimum) over the full LP; no probing (presolve probing
+        # spent 4.8 s of a 5 s solve adding 1.4 M binary clauses); the coupled plan's hint
+        # completed briefly (it only gives F(lambda) = 0)
         p.linearization_level = 2
-        if p.num_workers == 2 and "subsolvers" not in self.budget.options:
-            p.subsolvers.extend(["fixed", "max_lp"])  # options {"subsolvers": []}: the default
+        p.cp_model_probing_level = 0
+        if p.num_workers == 1:
+            p.search_branching = cp_model.LP_SEARCH
+        elif "subsolvers" not in self.budget.options:
+            # CP-SAT's portfolio workers lost to the one LP-branching worker (exact-tried.md):
+            # that worker first, the other workers CP-SAT's LNS (which improve its incumbent)
+            p.merge_text_format(
+                'subsolver_params { name: "lp_search" search_branching: LP_SEARCH } '
+                'subsolvers: "lp_search"'
+            )
+        p.hint_conflict_limit = 1
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
         p.random_seed = self.budget.seed
@@ -154,10 +182,7 @@ class CpsatBackend:
             return Master("infeasible", None, None, "the CP-SAT model is infeasible")
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
             return Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}")
-        vals = None
-        if st in (cp_model.OPTIMAL, cp_model.FEASIBLE):
-            vals = np.array([sol.value(v) for v in self.vs], float)
-            vals[self.md.kind == T] /= self.S
+        vals = self.values(sol.response_proto) if st != cp_model.UNKNOWN else None
         bound = self.unscale(sol.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
         return Master("interrupted" if interrupt.requested() else status, vals, bound)
