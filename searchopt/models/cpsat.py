@@ -145,10 +145,12 @@ class CpsatBackend:
         p.num_workers = self.budget.threads or 1
         # fitted to the model (benchmarks/results/exact-tried.md, "CP-SAT"): one worker by
         # default, branching on the LP solution (the LP is near-integral once the routes are
-        # fixed, so its dives find the optimum) over the full LP; no probing (presolve probing
-        # spent 4.8 s of a 5 s solve adding 1.4 M binary clauses); the coupled plan's hint
-        # completed briefly (it only gives F(lambda) = 0)
+        # fixed, so its dives find the optimum) over the full LP; no presolve (its probing
+        # spent 4.8 s of a 5 s solve adding 1.4 M binary clauses; without probing it still took
+        # half of the small instances' time and gained no search speed); the coupled plan's
+        # hint completed briefly (it only gives F(lambda) = 0)
         p.linearization_level = 2
+        p.cp_model_presolve = False
         p.cp_model_probing_level = 0
         if p.num_workers == 1:
             p.search_branching = cp_model.LP_SEARCH
