@@ -2,11 +2,12 @@
 model and CP-SAT, wall times (median of ``--repeat``) on the library instances.
 
     python benchmarks/bench_exact.py [--repeat 1] [--time-limit 60] [--only NAME ..]
-                                     [--backends milp milp-pyomo cpsat]
+                                     [--backends milp milp-seq milp-pyomo cpsat]
 
 The instances are the saved library files ``models/instances/*.json`` (the problems whose optima
 ``optima.csv`` certifies). ``milp-pyomo`` is the model as one MIP through Pyomo's APPSI HiGHS
-(the solve path before route branching, kept for any Pyomo solver). Writes
+(the solve path before route branching, kept for any Pyomo solver); ``milp-seq`` is route
+branching with the sequence bound (searchopt/models/seqbound.py). Writes
 ``benchmarks/results/exact.json`` with the machine and its load average: on a shared machine the
 times are inflated, compare the backends within one run.
 """
@@ -31,6 +32,7 @@ OUT = ROOT / "benchmarks" / "results" / "exact.json"
 INST = ROOT / "models" / "instances"
 BACKENDS: dict[str, Any] = {
     "milp": milp.solve,
+    "milp-seq": lambda pr, b: milp.solve(pr, b, sequence_bound=True),
     "milp-pyomo": milp.solve_with,
     "cpsat": cpsat.solve,
 }
@@ -46,6 +48,7 @@ def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) 
             cpu.append(time.process_time() - c0)
         row[name] = {
             "status": [r.status for r in runs],
+            "load_avg": os.getloadavg()[0],
             "objective": runs[-1].objective,
             "bound": runs[-1].bound,
             "build_s": statistics.median(r.build_s for r in runs),
@@ -55,6 +58,8 @@ def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) 
         }
     if "milp" in row and "cpsat" in row:
         row["cpsat_over_milp"] = row["cpsat"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
+    if "milp" in row and "milp-seq" in row:
+        row["seq_over_milp"] = row["milp-seq"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     if "milp" in row and "milp-pyomo" in row:
         row["pyomo_over_milp"] = row["milp-pyomo"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     return row

@@ -5,6 +5,7 @@
     python benchmarks/exact_experiments.py slew-lifting [NAME ..]
     python benchmarks/exact_experiments.py route-fixed-lp [NAME ..]
     python benchmarks/exact_experiments.py highs-options [NAME ..]
+    python benchmarks/exact_experiments.py dw-count|dw-entries [NAME ..] [--leaf coupled]
 
 NAME = a library instance (models/instances/NAME.json). "rate" instances are measured on the
 first Dinkelbach master (lambda = the coupled plan's rate), as the solvers meet it. Prints one
@@ -30,6 +31,7 @@ from searchopt.looks import build_looks
 from searchopt.models import milp
 from searchopt.models.common import ModelData, Row, U, build_model, route_looks, warm_start
 from searchopt.models.routebb import RouteBranching
+from searchopt.models.seqbound import SequenceBound
 from searchopt.problem import HorizonProblem
 
 INST = Path(__file__).resolve().parents[1] / "models" / "instances"
@@ -211,12 +213,46 @@ def highs_options(name: str) -> list[dict[str, Any]]:
     return out
 
 
+# ---- Dantzig-Wolfe master (searchopt/models/seqbound.py) ----------------------------------
+def dw_bound(name: str, entries: bool, leaf: str = "all") -> dict[str, Any]:
+    """The sequence bound (column generation to convergence) against the compact LP, on the
+    first Dinkelbach master; ``entries`` False drops the first-look entry rows (the plain
+    Dantzig-Wolfe master of look counts). ``leaf`` = "coupled": the coupled plan's routes
+    fixed (a leaf of route branching)."""
+    _, md, c, v0 = master(name)
+    t = time.perf_counter()
+    sb = SequenceBound(md, entries)
+    sb.set_objective(c)
+    chosen = np.flatnonzero(v0[md.z0 : md.y0] > 0.5)
+    fix_z = None
+    if leaf == "coupled":
+        allowed = [chosen[md.leaf_agent[chosen] == a] for a in range(md.problem.n_agents)]
+        fix_z = np.zeros(md.y0 - md.z0)
+        fix_z[chosen] = 1.0
+    else:
+        allowed = [np.flatnonzero(md.leaf_agent == a) for a in range(md.problem.n_agents)]
+    b = sb.bound(allowed, -math.inf, math.inf)
+    out: dict[str, Any] = {"instance": name, "entries": entries, "leaf": leaf, "bound": b}
+    out.update(sb.stats, s=time.perf_counter() - t)
+    out["compact_lp"] = lp_bound(md, c, md.rows, fix_z)["lp"]
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument(
         "what",
-        choices=["dominance", "lp-bounds", "slew-lifting", "route-fixed-lp", "highs-options"],
+        choices=[
+            "dominance",
+            "lp-bounds",
+            "slew-lifting",
+            "route-fixed-lp",
+            "highs-options",
+            "dw-count",
+            "dw-entries",
+        ],
     )
+    ap.add_argument("--leaf", choices=["all", "coupled"], default="all", help="dw-*: routes")
     ap.add_argument("names", nargs="*", default=["paper-4a-h3-rate", "small-1a-h4-reward"])
     a = ap.parse_args()
     fn = {
@@ -225,6 +261,8 @@ def main() -> None:
         "slew-lifting": slew_lifting,
         "route-fixed-lp": route_fixed_lp,
         "highs-options": highs_options,
+        "dw-count": lambda n: dw_bound(n, False, a.leaf),
+        "dw-entries": lambda n: dw_bound(n, True, a.leaf),
     }[a.what]
     for name in a.names:
         print(json.dumps(fn(name)), flush=True)

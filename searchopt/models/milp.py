@@ -257,12 +257,24 @@ def solve_with(
     return res.with_info(backend=solver_name)
 
 
-def solve(problem: HorizonProblem, budget: Budget, name: str = "milp") -> SolveResult:
+def solve(
+    problem: HorizonProblem,
+    budget: Budget,
+    name: str = "milp",
+    sequence_bound: bool = False,
+) -> SolveResult:
     """Registry entry: the joint MILP, solved by HiGHS with branching on the agents' routes
-    (:mod:`searchopt.models.routebb`; README "Route branching"). :func:`solve_with` runs the
-    same model as one Pyomo MIP with any solver."""
-    res, backend = solve_exact(problem, budget, name, lambda md, _: RouteBranching(md, budget))
-    return res.with_info(backend="highs-route-branching", **backend.stats)
+    (:mod:`searchopt.models.routebb`; README "Route branching"); ``sequence_bound`` tightens
+    the node bounds by the column bound of :mod:`searchopt.models.seqbound` (README "Sequence
+    bound"; slew and constant P_D only, off by default: slower on the library).
+    :func:`solve_with` runs the same model as one Pyomo MIP with any solver."""
+    res, backend = solve_exact(
+        problem, budget, name, lambda md, _: RouteBranching(md, budget, sequence_bound)
+    )
+    stats = dict(backend.stats)
+    if backend.seq is not None:
+        stats.update(backend.seq.stats)
+    return res.with_info(backend="highs-route-branching", **stats)
 
 
 def export(problem: HorizonProblem, path: str | Path, lam: float | None = None) -> None:

@@ -27,12 +27,14 @@ import scipy.sparse as sp
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Event, Master, ModelData, Row, X, Z
+from .seqbound import SequenceBound, applies
 
 Array = np.ndarray
 INF = highspy.kHighsInf
 FEAS_TOL = 1e-9  # the OA rows need it (milp.FEAS_TOL)
 INT_TOL = 1e-6
 HEURISTIC_SHARE = 0.2
+SEQ_MIP_S = 5.0
 
 
 def _matrix(rows: list[Row], n: int) -> tuple[sp.csr_matrix, Array, Array]:
@@ -106,8 +108,10 @@ def _limit(h: highspy.Highs, deadline: float) -> None:
 class RouteBranching:
     """A :class:`~searchopt.models.common.Backend`: best-first branching on agents' routes."""
 
-    def __init__(self, md: ModelData, budget: Budget) -> None:
+    def __init__(self, md: ModelData, budget: Budget, sequence_bound: bool = False) -> None:
         self.md, self.budget = md, budget
+        # opt-in: tighter node bounds under slew, but slower on the library (exact-tried.md)
+        self.seq = SequenceBound(md) if sequence_bound and applies(md) else None
         self.lp = _highs(md, False, budget)
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
         self.c = np.zeros(md.n)
@@ -121,6 +125,8 @@ class RouteBranching:
     # ---- Backend ---------------------------------------------------------------------------
     def set_objective(self, c: Array) -> None:
         self.c = np.asarray(c, float)
+        if self.seq is not None:
+            self.seq.set_objective(self.c)
         idx = np.arange(self.md.n, dtype=np.int32)
         for h in (self.lp, self.mip):
             if h is not None:
@@ -188,6 +194,25 @@ class RouteBranching:
             if np.all(np.abs(w - np.round(w)) <= INT_TOL):
                 inc, best = b, self._round(v)
                 continue
+            if self.seq is not None:
+                allowed = [
+                    np.array([fix[a]])
+                    if fix[a] >= 0
+                    else np.flatnonzero((la == a) & (self.zub > 0))
+                    for a in range(n_ag)
+                ]
+                b = min(b, self.seq.bound(allowed, inc + tol(b), deadline))
+                if b > inc + tol(b) and depth == 0:
+                    # a plan of pooled columns (a fifth of the time left at most)
+                    now = time.perf_counter()
+                    vals = self.seq.incumbent(
+                        now + min(SEQ_MIP_S, HEURISTIC_SHARE * (deadline - now))
+                    )
+                    if vals is not None and self._feasible(vals) and self.c @ vals > inc:
+                        inc, best = float(self.c @ vals), vals
+                if b <= inc + tol(b):
+                    closed = max(closed, b)
+                    continue
             z = v[md.z0 : md.y0]
             free = [a for a in range(n_ag) if fix[a] < 0]
             routes_int = all(np.max(z[la == a]) >= 1 - INT_TOL for a in free)
@@ -215,8 +240,9 @@ class RouteBranching:
                 count += 1
                 f2 = list(fix)
                 f2[a] = int(j)
-                # children inherit the parent bound; deeper first, then the LP's favourite route
-                heapq.heappush(heap, (-b, -(depth + 1), count + int(1e6 * (1 - z[j])), tuple(f2)))
+                # children inherit the parent bound; deeper first (the key is minus the depth),
+                # then the LP's favourite route
+                heapq.heappush(heap, (-b, depth - 1, count + int(1e6 * (1 - z[j])), tuple(f2)))
         bound = max([inc, closed] + [-h[0] for h in heap if h[0] != -math.inf])
         if heap and heap[0][0] == -math.inf:
             bound = math.inf
