@@ -235,6 +235,12 @@ def dw_bound(name: str, entries: bool, leaf: str = "all") -> dict[str, Any]:
     out: dict[str, Any] = {"instance": name, "entries": entries, "leaf": leaf, "bound": b}
     out.update(sb.stats, s=time.perf_counter() - t)
     out["compact_lp"] = lp_bound(md, c, md.rows, fix_z)["lp"]
+    if leaf == "coupled":  # the leaf's optimum: its route-fixed MIP (HiGHS, 600 s at most)
+        rb = RouteBranching(md, Budget())
+        rb.set_objective(c)
+        combo = tuple(int(j) for j in chosen)
+        val, bnd, _ = rb._mip(combo, time.perf_counter() + 600.0, 1e-6, 1e-12)
+        out.update(leaf_mip=val, leaf_mip_bound=bnd)
     return out
 
 
