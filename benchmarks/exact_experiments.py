@@ -239,8 +239,9 @@ def dw_bound(name: str, entries: bool, leaf: str = "all") -> dict[str, Any]:
         rb = RouteBranching(md, Budget())
         rb.set_objective(c)
         combo = tuple(int(j) for j in chosen)
-        val, bnd, _ = rb._mip(combo, time.perf_counter() + 600.0, 1e-6, 1e-12)
-        out.update(leaf_mip=val, leaf_mip_bound=bnd)
+        t = time.perf_counter()
+        val, bnd, _ = rb._mip(combo, t + 600.0, 1e-6, 1e-12)
+        out.update(leaf_mip=val, leaf_mip_bound=bnd, leaf_mip_s=time.perf_counter() - t)
     return out
 
 
