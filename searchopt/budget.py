@@ -45,8 +45,8 @@ class Budget:
     >>> b.closed(objective=0.5 - 1e-7, bound=0.5), b.closed(objective=0.49, bound=0.5)
     (True, False)
 
-    ``threads`` None is each backend's own choice (HiGHS 1 thread; CP-SAT one worker per
-    core, os.cpu_count()). ``options`` are passed to the backend as they are (HiGHS or CP-SAT
+    ``threads`` None is each backend's own choice (HiGHS 1 thread; CP-SAT one LP-branching
+    worker, models/README.md "CP-SAT parameters"). ``options`` are passed to the backend as they are (HiGHS or CP-SAT
     parameter names).
     """
 
