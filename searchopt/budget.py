@@ -46,8 +46,8 @@ class Budget:
     (True, False)
 
     ``threads`` None is each backend's own choice (HiGHS 1 thread; CP-SAT one LP-branching
-    worker, models/README.md "CP-SAT parameters"). ``options`` are passed to the backend as they are (HiGHS or CP-SAT
-    parameter names).
+    worker, models/README.md "CP-SAT parameters"). ``options`` are passed to the backend as
+    they are (HiGHS or CP-SAT parameter names).
     """
 
     time_limit: float = DEFAULT_TIME_LIMIT
