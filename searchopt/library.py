@@ -186,9 +186,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--out", default=str(instance_dir()))
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="*", default=None)
-    ap.add_argument(
-        "--threads", type=int, default=None, help="CP-SAT workers (default: 1)"
-    )
+    ap.add_argument("--threads", type=int, default=None, help="CP-SAT workers (default: 1)")
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
