@@ -135,3 +135,26 @@ def test_route_branching_bound_is_valid_at_a_node_limit() -> None:
     full = rb.solve(30.0, None, 1e-6, 1e-12)
     assert full.status == "optimal" and full.bound is not None
     assert math.isclose(full.bound, best.objective, rel_tol=1e-6)
+
+
+def test_route_fixed_mips_keep_their_time_limit() -> None:
+    """HiGHS counts a MIP's time limit from the start of each run (an LP's from the object's
+    creation): repeated route-fixed MIPs of the slew library instance, 1 s each, each end near
+    1 s (adding the run time so far, as for LPs, gave the k-th one k s)."""
+    from pathlib import Path
+    from time import perf_counter
+
+    from searchopt.problem import HorizonProblem
+
+    path = Path(__file__).resolve().parents[1] / "models" / "instances"
+    pr = HorizonProblem.load(path / "paper-4a-h3-slew-rate.json")
+    md = build_model(pr)
+    rb = RouteBranching(md, Budget())
+    rb.set_objective(md.c_reward)
+    combos = [(0, 9, 12, 19), (4, 6, 12, 19), (1, 7, 13, 18), (2, 8, 14, 17)]
+    took = []
+    for combo in combos:  # each one longer than 1 s without the limit
+        t = perf_counter()
+        rb._mip(combo, t + 1.0, 1e-6, 1e-12)
+        took.append(perf_counter() - t)
+    assert max(took) < 2.5, took

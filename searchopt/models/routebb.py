@@ -100,9 +100,12 @@ def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
     return h
 
 
-def _limit(h: highspy.Highs, deadline: float) -> None:
-    """HiGHS's time limit counts from the object's creation: add the run time so far."""
-    h.setOptionValue("time_limit", h.getRunTime() + max(deadline - time.perf_counter(), 1e-3))
+def _limit(h: highspy.Highs, deadline: float, mip: bool = False) -> None:
+    """HiGHS's LP time limit counts from the object's creation (add the run time so far), its
+    MIP time limit from the start of each run (measured, HiGHS 1.16: adding the run time there
+    let the third route-fixed MIP of the slew instance run 12 s on a 3 s budget)."""
+    left = max(deadline - time.perf_counter(), 1e-3)
+    h.setOptionValue("time_limit", left if mip else h.getRunTime() + left)
 
 
 class RouteBranching:
@@ -312,7 +315,7 @@ class RouteBranching:
         lo, hi = self._zbounds(combo)
         idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
         self.mip.changeColsBounds(self.leaves, idx, lo, hi)
-        _limit(self.mip, deadline)
+        _limit(self.mip, deadline, mip=True)
         self.mip.setOptionValue("mip_rel_gap", rel_gap)
         self.mip.setOptionValue("mip_abs_gap", abs_gap)
         _run(self.mip)
