@@ -113,9 +113,9 @@ class RouteBranching:
 
     def __init__(self, md: ModelData, budget: Budget, sequence_bound: bool = False) -> None:
         self.md, self.budget = md, budget
+        self.lp = _highs(md, False, budget)  # first: it sends HiGHS's banner to /dev/null
         # opt-in: tighter node bounds under slew, but slower on the library (exact-tried.md)
         self.seq = SequenceBound(md) if sequence_bound and applies(md) else None
-        self.lp = _highs(md, False, budget)
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
         self.c = np.zeros(md.n)
         self.a, self.lo, self.hi = _matrix(md.rows, md.n)

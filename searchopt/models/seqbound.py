@@ -38,7 +38,7 @@ import highspy
 import numpy as np
 import scipy.sparse as sp
 
-from .common import ModelData, U, Z
+from .common import ModelData, T, U, Z
 
 Array = np.ndarray
 INF = highspy.kHighsInf
@@ -48,7 +48,7 @@ MAX_ROUNDS = 400  # column generation rounds per node (the bound is valid after 
 def applies(md: ModelData) -> bool:
     """Constant P_D (u variables; the OA rows of t_g have no column form here) and a slew
     limit (without one the compact LP is already tight: README "Route branching")."""
-    return md.problem.sensor.slew_km is not None and not np.any(md.kind[md.y0 :] == 4)
+    return md.problem.sensor.slew_km is not None and not np.any(md.kind[md.y0 :] == T)
 
 
 class SeqPricer:
