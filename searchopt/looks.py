@@ -58,20 +58,31 @@ class LookTable:
         lo, n = self.slot_ptr[slots], np.diff(self.slot_ptr)[slots]
         return np.arange(int(n.sum())) + np.repeat(lo - (np.cumsum(n) - n), n)
 
+    # the schedulers call gains/apply per epoch: plain-int pointers and the factors 1 - P_D
+    # (the same doubles as computed one by one) spare numpy's per-scalar cost on that path
+    @cached_property
+    def _cov(self) -> list[int]:
+        out: list[int] = self.cov_ptr.tolist()
+        return out
+
+    @cached_property
+    def cand_miss(self) -> Array:
+        return 1.0 - self.cand_pd
+
     def covered(self, c: int) -> Array:
-        return self.cov_el[self.cov_ptr[c] : self.cov_ptr[c + 1]]
+        return self.cov_el[self._cov[c] : self._cov[c + 1]]
 
     def gains(self, u: Array, lo: int, hi: int) -> Array:
         """Task rewards (11) P_D * sum of remaining mass u over each candidate lo..hi-1."""
         if hi <= lo:
             return np.zeros(0)
-        a, b = self.cov_ptr[lo], self.cov_ptr[hi]
+        a, b = self._cov[lo], self._cov[hi]
         sums = np.add.reduceat(u[self.cov_el[a:b]], self.cov_ptr[lo:hi] - a)
         return self.cand_pd[lo:hi] * sums
 
     def apply(self, u: Array, c: int) -> None:
         """Update (12): the mass covered by task c is multiplied by 1 - P_D."""
-        u[self.covered(c)] *= 1.0 - self.cand_pd[c]
+        u[self.covered(c)] *= self.cand_miss[c]
 
 
 def for_elements(pr: HorizonProblem, a: int) -> tuple[Array, ...]:
@@ -234,10 +245,11 @@ def _cached(pr: HorizonProblem, name: str, make: Callable[[], Any]) -> Any:
 
 
 def _particle_pairs(
-    pr: HorizonProblem, epochs: Array, points: Array, radius: float
+    pr: HorizonProblem, epochs: Array, points: Array, radius: float, same: Array | None = None
 ) -> tuple[Array, Array]:
     """Pairs (point index, particle element id): the particle lies within ``radius`` of the
     point at the point's epoch (the particles' predicted positions, one fixed draw).
+    ``same``: equal labels for points at equal coordinates (the same aim at several epochs).
 
     Particles move little over a horizon, so they are indexed once, by the centre of the box
     their predicted track spans, with the radius grown by the largest half-diagonal of those
@@ -263,7 +275,16 @@ def _particle_pairs(
     if not by_track:
         i, j = idx.query(points, epochs)
         return i, pr.n_cells + live[j % len(live)]
-    i, j = idx.query(points, np.zeros(len(points), int))
+    if same is None:
+        i, j = idx.query(points, np.zeros(len(points), int))
+    else:  # the track index ignores epochs: query each distinct aim once, hand its pairs out
+        _, first, of = np.unique(same, return_index=True, return_inverse=True)
+        qi, qj = idx.query(points[first], np.zeros(len(first), int))
+        order = np.argsort(qi, kind="stable")
+        ptr = np.concatenate([[0], np.cumsum(np.bincount(qi, minlength=len(first)))])
+        n = ptr[of + 1] - ptr[of]
+        i = np.repeat(np.arange(len(points)), n)
+        j = qj[order[np.arange(int(n.sum())) + np.repeat(ptr[of] - (np.cumsum(n) - n), n)]]
     at = pr.part_pos[epochs[i], live[j]]
     dx, dy = at[:, 0] - points[:, 0][i], at[:, 1] - points[:, 1][i]
     keep = within(dx * dx + dy * dy, radius)
@@ -377,7 +398,10 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     rep = np.zeros(len(uniq), int)
     rep[inv] = np.arange(len(cs))  # one candidate standing for each distinct key
     li, cj = _fov_cells(pr, aims, rep, len(si), ci, s.r_fov)
-    pi, pj = _particle_pairs(pr, ep_c[rep], aims[rep], s.r_fov)
+    same = pr.n_cells + rep  # a label per aim: the cell, or one of its own for a cloud centre
+    at_cell = rep < len(si)
+    same[at_cell] = ci[rep[at_cell]]
+    pi, pj = _particle_pairs(pr, ep_c[rep], aims[rep], s.r_fov, same)
     ru, cu = np.concatenate([li, pi]), np.concatenate([cj, pj])
     w = pr.weights
     cu = cu[np.argsort(ru * len(w) + cu)]  # by distinct key, then element (pairs are distinct)

@@ -36,18 +36,20 @@ def greedy_slots(
     ch = np.full(len(slots), -1)
     acc = 0.0
     slew = lt.problem.sensor.slew_km
-    for k, s in enumerate(slots):
-        lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
+    ptr = lt.slot_ptr
+    for k, s in enumerate(np.asarray(slots).tolist()):
+        lo, hi = int(ptr[s]), int(ptr[s + 1])
         if hi == lo:
             continue
         g = lt.gains(u, lo, hi)
         if slew is not None and last is not None:  # else every task is feasible
             g[~_feasible(lt, lo, hi, last, int(lt.slot_epoch[s]) - last_e)] = -1.0
-        j = int(np.argmax(g))
-        if g[j] > 0:
+        j = int(g.argmax())
+        gj = float(g[j])
+        if gj > 0:
             c = lo + j
             ch[k] = c
-            acc += float(g[j])
+            acc += gj
             lt.apply(u, c)
             last, last_e = lt.cand_aim[c], int(lt.slot_epoch[s])
     return ch, acc, last, last_e
@@ -138,10 +140,11 @@ def improve(
     u = u0.copy()
     for c in choice[choice >= 0]:
         lt.apply(u, int(c))
+    sl = np.asarray(slots, int)
+    bounds = list(zip(lt.slot_ptr[sl].tolist(), lt.slot_ptr[sl + 1].tolist(), strict=True))
     for _ in range(max_passes):
         changed = False
-        for k, s in enumerate(slots):
-            lo, hi = int(lt.slot_ptr[s]), int(lt.slot_ptr[s + 1])
+        for k, (lo, hi) in enumerate(bounds):
             if hi == lo:
                 continue
             old = int(choice[k])
@@ -152,13 +155,13 @@ def improve(
                         if c >= 0 and j != k:
                             lt.apply(u, int(c))
                 else:
-                    u[lt.covered(old)] /= 1.0 - lt.cand_pd[old]
+                    u[lt.covered(old)] /= lt.cand_miss[old]
             g = lt.gains(u, lo, hi)
             if slew is not None:
                 g[~_neighbours_ok(lt, slots, choice, k, lo, hi, last0)] = -1.0
-            j = int(np.argmax(g))
+            j = int(g.argmax())
             cur = float(g[old - lo]) if old >= 0 else 0.0
-            new = lo + j if g[j] > cur + 1e-12 else old
+            new = lo + j if float(g[j]) > cur + 1e-12 else old
             changed |= new != old
             choice[k] = new
             if new >= 0:
