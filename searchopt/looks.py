@@ -102,52 +102,96 @@ def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
     Every node's segment is cut into pieces no longer than r_for; a piece's candidates are the
     cells in the window of its bounding box grown by r_for and the particles inside that box,
     tested with the exact point-to-piece distance. A segment shared by several nodes or agents
-    (agents leaving one base) is tested once.
+    (agents leaving one base) is tested once; its cells, which depend on its end points only,
+    are kept from one problem to the next (:func:`_segment_cells`).
     """
-    r = pr.sensor.r_for
-    ends, first = [], [0]  # segment end points per node; global id of each agent's node 0
+    pos = pr.graph.positions
+    seg_id: dict[tuple[float, ...], int] = {}  # segment end points -> segment
+    occ: list[tuple[int, int]] = []  # (global node id, segment) of every flown segment
+    first = [0]  # global id of each agent's node 0
     for a in range(pr.n_agents):
         ag = pr.agents[a]
-        root = [np.asarray(ag.position, float)] + [pr.graph.positions[v] for v in ag.committed]
+        root = [tuple(map(float, ag.position))] + [tuple(pos[v].tolist()) for v in ag.committed]
         for p, q in zip(root[:-1], root[1:], strict=True):
-            ends.append((*p, *q, first[-1]))
+            occ.append((first[-1], seg_id.setdefault((*p, *q), len(seg_id))))
         for n, node in enumerate(pr.nodes(a)[1:], start=1):
             prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
-            p, q = pr.graph.positions[prev], pr.graph.positions[node.prefix[-1]]
-            ends.append((*p, *q, first[-1] + n))
+            key = (*pos[prev].tolist(), *pos[node.prefix[-1]].tolist())
+            occ.append((first[-1] + n, seg_id.setdefault(key, len(seg_id))))
         first.append(first[-1] + len(pr.nodes(a)))
-    table = np.array(ends, float)
-    uniq, seg_of = np.unique(table[:, :4], axis=0, return_inverse=True)
-    p0, q0 = uniq[:, :2], uniq[:, 2:]
+    keys = list(seg_id)
+    cells = _segment_cells(pr, keys)
+    parts = [np.zeros(0, int)] * len(keys)
+    live = np.flatnonzero(pr.part_w > 0)
+    if len(live) and pr.n_epochs:
+        x0 = pr.part_pos[0, live]
+        seg, sa, sb, lo, hi = _pieces(np.array(keys, float).reshape(-1, 4), pr.sensor.r_for)
+        pi, jj = _box_points(pr, x0, lo, hi)
+        near = _near_pieces(pi, x0[jj], sa, sb, pr.sensor.r_for)
+        parts = _per_segment(seg[pi[near]], live[jj[near]], len(keys), pr.n_cells)
+    elems = [np.concatenate([c, q]) for c, q in zip(cells, parts, strict=True)]  # both sorted
+    out: list[list[Array]] = [[] for _ in range(first[-1])]
+    for g, u in occ:
+        out[g].append(elems[u])
+    nodes = [np.unique(np.concatenate(x)) if len(x) > 1 else x[0] for x in out]
+    return tuple(tuple(nodes[first[a] : first[a + 1]]) for a in range(pr.n_agents))
+
+
+def _pieces(ends: Array, r: float) -> tuple[Array, Array, Array, Array, Array]:
+    """Segments (p, q) cut into pieces no longer than r: (segment, start, end, box lo, box hi),
+    the boxes grown by r."""
+    p0, q0 = ends[:, :2], ends[:, 2:]
     k = np.maximum(1, np.ceil(np.linalg.norm(q0 - p0, axis=1) / r).astype(int))
-    seg = np.repeat(np.arange(len(uniq)), k)
+    seg = np.repeat(np.arange(len(ends)), k)
     m = np.arange(len(seg)) - np.repeat(np.cumsum(k) - k, k)  # piece index within its segment
     dv = (q0 - p0)[seg]
     sa = p0[seg] + (m / k[seg])[:, None] * dv
     sb = p0[seg] + ((m + 1) / k[seg])[:, None] * dv
-    lo, hi = np.minimum(sa, sb) - r - TOL, np.maximum(sa, sb) + r + TOL
-    pi, el, pts = _box_cells(pr, lo, hi)
-    live = np.flatnonzero(pr.part_w > 0)
-    if len(live) and pr.n_epochs:
-        x0 = pr.part_pos[0, live]
-        pp, jj = _box_points(pr, x0, lo, hi)
-        pi = np.concatenate([pi, pp])
-        el = np.concatenate([el, pr.n_cells + live[jj]])
-        pts = np.concatenate([pts, x0[jj]])
-    d = sb[pi] - sa[pi]
-    t = np.clip(((pts - sa[pi]) * d).sum(1) / np.maximum((d * d).sum(1), 1e-18), 0.0, 1.0)
-    near = within(((pts - sa[pi] - t[:, None] * d) ** 2).sum(1), r)
-    n_el = pr.n_cells + len(pr.part_w)
-    # unique (segment, element) pairs, then out to every node that flies the segment
-    sp = np.unique(seg[pi[near]] * n_el + el[near])
-    s_of, e_of = sp // n_el, sp % n_el
-    bounds = np.searchsorted(s_of, np.arange(len(uniq) + 1))
-    owner = table[:, 4].astype(int)
-    out: list[list[Array]] = [[] for _ in range(first[-1])]
-    for i, u in enumerate(seg_of.ravel()):
-        out[owner[i]].append(e_of[bounds[u] : bounds[u + 1]])
-    nodes = [np.unique(np.concatenate(x)) if len(x) > 1 else x[0] for x in out]
-    return tuple(tuple(nodes[first[a] : first[a + 1]]) for a in range(pr.n_agents))
+    return seg, sa, sb, np.minimum(sa, sb) - r - TOL, np.maximum(sa, sb) + r + TOL
+
+
+def _near_pieces(pi: Array, pts: Array, sa: Array, sb: Array, r: float) -> Array:
+    """Whether each point pts[i] lies within r of piece pi[i] (exact point-to-piece distance)."""
+    dp = sb - sa
+    dd = np.maximum((dp * dp).sum(1), 1e-18)
+    d = dp[pi]
+    t = np.clip(((pts - sa[pi]) * d).sum(1) / dd[pi], 0.0, 1.0)
+    out: Array = within(((pts - sa[pi] - t[:, None] * d) ** 2).sum(1), r)
+    return out
+
+
+def _per_segment(seg: Array, el: Array, n_seg: int, offset: int = 0) -> list[Array]:
+    """The distinct elements (+ offset) of each segment, sorted, from (segment, element) pairs."""
+    if len(seg) == 0:
+        return [np.zeros(0, int)] * n_seg
+    width = int(el.max()) + 1
+    mark = np.zeros(n_seg * width, bool)  # a bitmap: distinct and sorted without a sort
+    mark[seg * width + el] = True
+    sp = np.flatnonzero(mark)
+    bounds = np.searchsorted(sp, np.arange(n_seg + 1) * width)
+    e = sp % width + offset
+    return [e[bounds[i] : bounds[i + 1]] for i in range(n_seg)]
+
+
+_SEG_CELLS: dict[tuple[Any, ...], Array] = {}
+
+
+def _segment_cells(pr: HorizonProblem, keys: list[tuple[float, ...]]) -> list[Array]:
+    """Cells inside FOR(P) of each segment (end points ``keys``), sorted: geometry only, so
+    they are computed once per segment and grid (bounded cache) and reused by later problems."""
+    r = pr.sensor.r_for
+    tag = (pr.grid, r)
+    todo = [k for k in dict.fromkeys(keys) if (tag, k) not in _SEG_CELLS]
+    if todo:
+        if len(_SEG_CELLS) + len(todo) > 20_000:
+            _SEG_CELLS.clear()
+        seg, sa, sb, lo, hi = _pieces(np.array(todo, float).reshape(-1, 4), r)
+        pi, el, pts = _box_cells(pr, lo, hi)
+        near = _near_pieces(pi, pts, sa, sb, r)
+        for k, c in zip(todo, _per_segment(seg[pi[near]], el[near], len(todo)), strict=True):
+            c.setflags(write=False)
+            _SEG_CELLS[tag, k] = c
+    return [_SEG_CELLS[tag, k] for k in keys]
 
 
 def _box_points(pr: HorizonProblem, x: Array, lo: Array, hi: Array) -> tuple[Array, Array]:

@@ -169,7 +169,7 @@ class HorizonProblem:
         """Planned flight time of agent a along its committed route and path (s)."""
         return self.route_for(a, path).length_km / self.speed
 
-    @property
+    @cached_property  # the trees are fixed once built
     def required_epochs(self) -> int:
         """Epochs 0..n-1 that some candidate route reaches (the particle predictions needed)."""
         return required_epochs(self.trees)
