@@ -8,6 +8,7 @@ and track ids. Undiscovered targets live on the grid (eqs 9-10); tracks are part
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -30,23 +31,23 @@ class GridSpec:
     height: float
     cell: float
 
-    @property
+    @cached_property  # read in every inner call of cells_within
     def nx(self) -> int:
         return max(1, int(np.floor(self.width / self.cell + 1e-9)))
 
-    @property
+    @cached_property
     def ny(self) -> int:
         return max(1, int(np.floor(self.height / self.cell + 1e-9)))
 
-    @property
+    @cached_property
     def dx(self) -> float:
         return self.width / self.nx
 
-    @property
+    @cached_property
     def dy(self) -> float:
         return self.height / self.ny
 
-    @property
+    @cached_property
     def n(self) -> int:
         return self.nx * self.ny
 

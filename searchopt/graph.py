@@ -8,6 +8,7 @@ vertex indices are stable and only ``active`` changes.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
@@ -255,6 +256,22 @@ def dynamic_graph(
     if alive.sum() < min_vertices:
         cand = np.flatnonzero(base.active)
         alive[cand[np.argsort(-m[cand], kind="stable")[:min_vertices]]] = True
+    # G_k is a function of the surviving vertices alone: a replan that keeps the same ones
+    # (a third of them on the paper scenario) gets the same graph without the join
+    key = alive.tobytes()
+    last = _LAST.get(base)
+    if last is not None and last[0] == key:
+        return last[1]
+    g = _surviving(base, alive)
+    _LAST[base] = (key, g)
+    return g
+
+
+_LAST: weakref.WeakKeyDictionary[Graph, tuple[bytes, Graph]] = weakref.WeakKeyDictionary()
+
+
+def _surviving(base: Graph, alive: BoolArray) -> Graph:
+    """The graph on the ``alive`` vertices of ``base``, components joined (see dynamic_graph)."""
     idx = np.flatnonzero(alive)
     sub = base.edges[alive[base.edges].all(axis=1)]
     local = np.searchsorted(idx, sub)

@@ -120,6 +120,20 @@ def _epochs_in(s: float, e: float, step: float) -> tuple[int, ...]:
     return tuple(k for k in range(first, int(np.ceil(e / step - EPOCH_EPS))) if k * step < e)
 
 
+_EDGE_KM: dict[bytes, float] = {}
+
+
+def _edge_km(p: Array, q: Array) -> float:
+    """|q - p| (km), remembered by end points: the lattice's edges recur in every tree."""
+    key = p.tobytes() + q.tobytes()
+    d = _EDGE_KM.get(key)
+    if d is None:
+        if len(_EDGE_KM) > 100_000:
+            _EDGE_KM.clear()
+        d = _EDGE_KM[key] = float(np.linalg.norm(q - p))
+    return d
+
+
 def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> RouteTree:
     """The route tree of one agent, every candidate path's prefixes built once."""
     pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
@@ -134,7 +148,7 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
         for j in range(1, len(path)):
             pre = path[1 : j + 1]
             p, q = pos[path[j - 1]], pos[path[j]]
-            end = start + float(np.linalg.norm(q - p))
+            end = start + _edge_km(p, q)
             if pre not in index:
                 index[pre] = len(nodes)
                 ep = _epochs_in(start, end, step)
