@@ -322,7 +322,11 @@ def _particle_pairs(
     if same is None:
         i, j = idx.query(points, np.zeros(len(points), int))
     else:  # the track index ignores epochs: query each distinct aim once, hand its pairs out
-        _, first, of = np.unique(same, return_index=True, return_inverse=True)
+        seen = np.zeros(int(same.max()) + 1, bool)
+        seen[same] = True
+        of = (np.cumsum(seen) - 1)[same]  # dense label of each point
+        first = np.zeros(int(seen.sum()), int)
+        first[of] = np.arange(len(same))  # one point per label (any: they are equal)
         qi, qj = idx.query(points[first], np.zeros(len(first), int))
         order = np.argsort(qi, kind="stable")
         ptr = np.concatenate([[0], np.cumsum(np.bincount(qi, minlength=len(first)))])
