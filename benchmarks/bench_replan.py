@@ -5,7 +5,9 @@
 1. One replan of 4 agents: team HorizonProblems (all 4 agents planning) snapshotted along
    coupled runs of the paper scenario; each is timed, per planner, as
    graph regeneration + problem build + look table + planning, median over instants and
-   repeats. The split is reported so that it is clear what dominates.
+   repeats. The split is reported so that it is clear what dominates. Each regeneration is
+   timed without the G_k that dynamic_graph remembers from the last one (a mission reuses it
+   at about a third of its replans: that shows in 2., not here).
 2. `simulate` of a one-hour mission, 4 agents, coupled, no stop at detection: wall time of
    Simulator construction + run (after imports), median over seeds.
 Wall time and the process's CPU time are both recorded (``*_cpu``): the code is single-threaded,
@@ -25,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from searchopt.config import load_scenario
+from searchopt.graph import _LAST as graph_memo
 from searchopt.looks import build_looks
 from searchopt.planners.gbmps import plan_gbmps
 from searchopt.resources import scenario_path
@@ -48,6 +51,9 @@ def replan_times(seeds: int, every: int = 6) -> dict:
             if k % every == 0:
                 for name in rows:
                     for _ in range(3):
+                        # every timed regeneration does the full work: the repeats would
+                        # otherwise get the G_k that dynamic_graph remembers from the first
+                        graph_memo.clear()
                         c0 = _clock()
                         sim.world.regenerate_graph()
                         c1 = _clock()

@@ -415,14 +415,14 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
     sa, sn, slot_epoch, slot_uav = all_a[take], all_n[take], all_e[take], all_u[take]
     se = slot_epoch
     ptr = np.concatenate([[0], np.cumsum(take)])[node_ptr]  # node -> first kept slot
+    ids, at = np.arange(int(ptr[-1])), ptr.tolist()
+    ids.setflags(write=False)  # the nodes' slot lists are views of it
     node_slots = []
     g = 0
     for a in range(pr.n_agents):
-        per_node = []
-        for _ in pr.nodes(a):
-            per_node.append(np.arange(ptr[g], ptr[g + 1]))
-            g += 1
-        node_slots.append(tuple(per_node))
+        k = len(pr.nodes(a))
+        node_slots.append(tuple(ids[at[i] : at[i + 1]] for i in range(g, g + k)))
+        g += k
     s = pr.sensor
     # candidate aims: cell centres inside the FOR, and cloud centres inside the FOR
     si, ci = pr.grid.cells_within(slot_uav, s.r_for)

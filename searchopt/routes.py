@@ -163,14 +163,22 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     return RouteTree(tuple(nodes), tuple(routes), graph, agent, horizon, step)
 
 
-def along(points: list[Array] | Array, dist: Array) -> Array:
-    """Positions at arc lengths ``dist`` along the polyline through ``points``."""
-    dist = np.asarray(dist, float)
+def polyline(points: list[Array] | Array) -> tuple[Array, Array]:
+    """(arc length at each vertex, vertex) of the polyline through ``points``, repeated points
+    dropped: the table :func:`along` interpolates (kept by a UAV flying one route)."""
     pts = np.asarray(points, float)
     seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     keep = np.concatenate([[True], seg > 0])  # np.interp needs increasing abscissae
-    pts, seg = pts[keep], seg[seg > 0]
-    cum = np.concatenate([[0.0], np.cumsum(seg)])
+    return np.concatenate([[0.0], np.cumsum(seg[seg > 0])]), pts[keep]
+
+
+def along(
+    points: list[Array] | Array, dist: Array, table: tuple[Array, Array] | None = None
+) -> Array:
+    """Positions at arc lengths ``dist`` along the polyline through ``points`` (``table``: its
+    :func:`polyline`, if already computed)."""
+    dist = np.asarray(dist, float)
+    cum, pts = polyline(points) if table is None else table
     if len(dist) == 0:
         return np.zeros((0, 2))
     return np.column_stack([np.interp(dist, cum, pts[:, 0]), np.interp(dist, cum, pts[:, 1])])

@@ -30,7 +30,7 @@ from .graph import Graph
 from .problem import HorizonProblem
 from .registry import PlannerPreset
 from .registry import planner as preset_named
-from .routes import along
+from .routes import along, polyline
 from .world import Agent, World, snapshot
 
 Array = np.ndarray
@@ -193,6 +193,7 @@ class Simulator:
             ag.route_pts = np.array([ag.position] + [w.graph.positions[v] for v in ag.route_v])
             seg = np.linalg.norm(np.diff(ag.route_pts, axis=0), axis=1)
             ag.route_cum = np.concatenate([[0.0], np.cumsum(seg)])  # once per plan, not per period
+            ag.route_line = polyline(ag.route_pts)
             ag.flown = 0.0
         self.replan_ms.append(1e3 * (time.perf_counter() - t0))
         self.calls += 1
@@ -251,7 +252,7 @@ class Simulator:
     def _advance(self, ag: Agent) -> bool:
         """Fly one period along the route; on reaching a waypoint commit the next one (3.1.4)."""
         ag.flown += self.sc.uav.speed_km_s * self.world.sensor.period
-        ag.position = along(ag.route_pts, np.array([ag.flown]))[0]
+        ag.position = along(ag.route_pts, np.array([ag.flown]), ag.route_line)[0]
         passed = int(np.searchsorted(ag.route_cum[1:], ag.flown + 1e-9, side="right"))
         ahead = ag.route_v[passed:]
         if passed == 0:

@@ -58,6 +58,7 @@ class Agent:
     route_v: list[int] = field(default_factory=list)  # vertices ahead, in flight order
     route_pts: Array = field(default_factory=lambda: np.zeros((0, 2)))  # from plan position
     route_cum: Array = field(default_factory=lambda: np.zeros(1))  # arc length at route_pts
+    route_line: tuple[Array, Array] | None = None  # routes.polyline(route_pts)
     flown: float = 0.0
     last_aim: tuple[float, float] | None = None
     route_uav: Array = field(default_factory=lambda: np.zeros((0, 2)))
