@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
-from scipy.sparse import coo_matrix
+from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
 from scipy.spatial import Delaunay, QhullError, cKDTree
 
@@ -224,6 +224,79 @@ def vertex_mass(
     )
     mass[act] = np.bincount(sdm["i"], weights=w[sdm["j"]], minlength=act.size)
     return mass
+
+
+def pruning_mass(
+    graph: Graph,
+    cells: FloatArray,
+    cell_w: FloatArray,
+    parts: FloatArray,
+    part_w: FloatArray,
+    r_for: float,
+    threshold: float,
+    keep: Sequence[int],
+    min_vertices: int,
+) -> FloatArray:
+    """A vertex mass with which :func:`dynamic_graph` keeps exactly the vertices it keeps with
+    ``vertex_mass(graph, [cells, parts], [cell_w, part_w], r_for)``, and cheaply.
+
+    The cell part is one sparse product with the (vertex, cell) pairs within r_for, found once
+    per graph and grid by the same kd-tree test; the particles are joined afresh. The sum then
+    runs in another order than vertex_mass's, so it may differ in the last bits: by at most
+    ``4 n u`` of itself for n non-negative terms (u = 2^-53, a bound for any summation order).
+    Every decision dynamic_graph takes (mass >= threshold; the min_vertices largest) is checked
+    to hold for every mass within that bound; when one does not, vertex_mass itself is returned.
+    """
+    act = np.flatnonzero(graph.active)
+
+    def exact() -> FloatArray:
+        pts, w = np.concatenate([cells, parts]), np.concatenate([cell_w, part_w])
+        return vertex_mass(graph, pts, w, r_for)
+
+    if act.size == 0 or (cell_w < 0).any() or (part_w < 0).any():
+        return exact()
+    tree, inc = _cell_incidence(graph, cells, r_for)
+    mass = np.zeros(graph.positions.shape[0])
+    terms = np.zeros(graph.positions.shape[0])
+    mass[act], terms[act] = inc @ cell_w, np.diff(inc.indptr)
+    if len(parts):
+        sdm = tree.sparse_distance_matrix(cKDTree(parts), r_for, output_type="ndarray")
+        mass[act] += np.bincount(sdm["i"], weights=part_w[sdm["j"]], minlength=act.size)
+        terms[act] += np.bincount(sdm["i"], minlength=act.size)
+    slack = 4.0 * terms * 2.0**-53 * mass
+    free = graph.active.copy()
+    free[np.asarray(keep, np.int64)] = False  # kept whatever their mass
+    sure = (mass - slack >= threshold) | (mass + slack < threshold)
+    if not sure[free].all():
+        return exact()
+    alive = graph.active & (mass >= threshold)
+    alive[np.asarray(keep, np.int64)] = True
+    if alive.sum() < min_vertices and act.size > min_vertices:
+        order = act[np.argsort(-mass[act], kind="stable")]
+        top, rest = order[:min_vertices], order[min_vertices:]
+        if not (mass - slack)[top].min() > (mass + slack)[rest].max():  # the largest: clear cut
+            return exact()
+    return mass
+
+
+_INCIDENCE: weakref.WeakKeyDictionary[Graph, dict[Any, Any]] = weakref.WeakKeyDictionary()
+
+
+def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[cKDTree, Any]:
+    """kd-tree of the active vertices and the CSR (vertex, cell) pairs within r_for."""
+    memo = _INCIDENCE.setdefault(graph, {})
+    key = (cells.tobytes(), r_for)
+    if key not in memo:
+        memo.clear()
+        act = np.flatnonzero(graph.active)
+        tree = cKDTree(graph.positions[act])
+        sdm = tree.sparse_distance_matrix(cKDTree(cells), r_for, output_type="ndarray")
+        inc = csr_matrix(
+            (np.ones(len(sdm)), (sdm["i"], sdm["j"])), shape=(act.size, cells.shape[0])
+        )
+        memo[key] = (tree, inc)
+    out: tuple[cKDTree, Any] = memo[key]
+    return out
 
 
 def dynamic_graph(

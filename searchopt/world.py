@@ -24,7 +24,7 @@ import numpy as np
 
 from .belief import Belief
 from .config import Scenario
-from .graph import Graph, dynamic_graph, hex_lattice, square_lattice, vertex_mass
+from .graph import Graph, dynamic_graph, hex_lattice, pruning_mass, square_lattice
 from .plan import AgentPlan
 from .problem import AgentState, HorizonProblem, SensorModel, build_trees, required_epochs
 
@@ -160,10 +160,19 @@ class World:
         """
         if self.graph_kind == "static":
             return
-        pts, w = self.belief.points()
+        b, pl = self.belief, self.scenario.planner
         keep = sorted({v for ag in self.agents for v in ag.committed + ag.route_v})
-        mass = vertex_mass(self.base, pts, w, self.scenario.r_for)
-        pl = self.scenario.planner
+        mass = pruning_mass(
+            self.base,
+            b.centres,
+            b.w_grid,
+            b.pos,
+            b.w_part,
+            self.scenario.r_for,
+            pl.prune_threshold,
+            keep,
+            pl.min_vertices,
+        )
         self.graph = dynamic_graph(self.base, mass, pl.prune_threshold, keep, pl.min_vertices)
 
     def fixed_looks(self, planning: list[int]) -> tuple[Array, Array, Array]:

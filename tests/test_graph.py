@@ -17,6 +17,7 @@ from searchopt.graph import (
     coverage_radius,
     dynamic_graph,
     hex_lattice,
+    pruning_mass,
     square_lattice,
     vertex_mass,
 )
@@ -402,3 +403,28 @@ def test_to_dict_round_trip_exact(g: Graph) -> None:
     np.testing.assert_array_equal(h.edges, g.edges)
     np.testing.assert_array_equal(h.active, g.active)
     assert h.to_dict() == g.to_dict()
+
+
+def _kept(g: Graph, mass: np.ndarray, threshold: float, keep: list[int], min_v: int) -> np.ndarray:
+    return dynamic_graph(g, mass, threshold, keep, min_v).active
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(0, 40), st.sampled_from([0, 12, 60]))
+def test_pruning_mass_prunes_as_vertex_mass(seed: int, n_parts: int, min_v: int) -> None:
+    # thresholds at exactly some vertex's mass (a decision within rounding) and between masses
+    rng = np.random.default_rng(seed)
+    g = hex_lattice(30.0, 20.0, R_FOR)
+    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
+    cw = rng.random(300) * (rng.random(300) < 0.5)
+    parts = np.column_stack([rng.uniform(0, 30, n_parts), rng.uniform(0, 20, n_parts)])
+    pw = rng.random(n_parts)
+    ref = vertex_mass(g, np.concatenate([cells, parts]), np.concatenate([cw, pw]), R_FOR)
+    keep = [int(rng.integers(len(ref)))]
+    for t in [ref[rng.integers(len(ref))], float(np.median(ref)), 1e9, 1e-12]:
+        got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, keep, min_v)
+        assert (_kept(g, got, t, keep, min_v) == _kept(g, ref, t, keep, min_v)).all()
+    # a mass exactly at the threshold is a decision pruning_mass cannot certify: vertex_mass
+    t = float(ref[ref > 0][0])
+    got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, [], 0)
+    assert np.array_equal(got, ref)
