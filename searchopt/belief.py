@@ -118,7 +118,7 @@ class Motion:
                     axis=0,
                 )
             free += np.cumsum(v * dt[:, None, None], axis=0)
-        return np.stack([_fold(free[..., 0], self.width), _fold(free[..., 1], self.height)], -1)
+        return _fold(free, np.array([self.width, self.height]))
 
     def _reflect(self, pos: Array, vel: Array) -> None:
         # Mirror at the walls of R (containment, eq 2); a velocity flips with each crossing.
@@ -128,15 +128,17 @@ class Motion:
             pos[:, axis] = _fold(pos[:, axis], hi)
 
 
-def _fold(x: Array, hi: float) -> Array:
-    """Reflect coordinates into [0, hi] (any number of bounces)."""
+def _fold(x: Array, hi: float | Array) -> Array:
+    """Reflect coordinates into [0, hi] (any number of bounces; ``hi`` broadcasts against x)."""
     # the fold is the identity on (0, hi] bit for bit (fmod of 0 < x < 2 hi is x), and most
     # coordinates are inside: fold only the others (0 itself too: mod turns -0.0 into +0.0)
     out = np.array(x, float)
-    away = ~((out > 0.0) & (out <= hi))
+    top = np.broadcast_to(np.asarray(hi, float), out.shape)
+    away = ~((out > 0.0) & (out <= top))
     if away.any():
-        y = np.mod(out[away], 2 * hi)
-        out[away] = np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
+        h = top[away]
+        y = np.mod(out[away], 2 * h)
+        out[away] = np.minimum(np.where(y > h, 2 * h - y, y), h)
     return out
 
 

@@ -80,6 +80,18 @@ class LookTable:
         sums = np.add.reduceat(u[self.cov_el[a:b]], self.cov_ptr[lo:hi] - a)
         return self.cand_pd[lo:hi] * sums
 
+    @cached_property
+    def _rel(self) -> Array:
+        """Where each candidate's run of cov_el starts within its slot's run."""
+        first = self.cov_ptr[self.slot_ptr[:-1]]
+        out: Array = self.cov_ptr[:-1] - first[self.cand_slot]
+        return out
+
+    def slot_gains(self, u: Array, lo: int, hi: int) -> Array:
+        """:meth:`gains` of the candidates lo..hi-1 of one slot (lo its first, hi > lo)."""
+        sums = np.add.reduceat(u[self.cov_el[self._cov[lo] : self._cov[hi]]], self._rel[lo:hi])
+        return self.cand_pd[lo:hi] * sums
+
     def apply(self, u: Array, c: int) -> None:
         """Update (12): the mass covered by task c is multiplied by 1 - P_D."""
         u[self.covered(c)] *= self.cand_miss[c]

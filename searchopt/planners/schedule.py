@@ -41,7 +41,7 @@ def greedy_slots(
         lo, hi = int(ptr[s]), int(ptr[s + 1])
         if hi == lo:
             continue
-        g = lt.gains(u, lo, hi)
+        g = lt.slot_gains(u, lo, hi)
         if slew is not None and last is not None:  # else every task is feasible
             g[~_feasible(lt, lo, hi, last, int(lt.slot_epoch[s]) - last_e)] = -1.0
         j = int(g.argmax())
@@ -156,7 +156,7 @@ def improve(
                             lt.apply(u, int(c))
                 else:
                     u[lt.covered(old)] /= lt.cand_miss[old]
-            g = lt.gains(u, lo, hi)
+            g = lt.slot_gains(u, lo, hi)
             if slew is not None:
                 g[~_neighbours_ok(lt, slots, choice, k, lo, hi, last0)] = -1.0
             j = int(g.argmax())
