@@ -124,11 +124,15 @@ class HorizonProblem:
             return np.zeros((self.n_epochs, 0, 2))
         tracks = np.unique(self.part_track)
         out = np.zeros((self.n_epochs, len(tracks), 2))
+        by_part = self.part_pos.transpose(1, 0, 2)
         for j, t in enumerate(tracks):
             m = self.part_track == t
             wt = self.part_w[m]
             if wt.sum() > 0:
-                out[:, j] = np.einsum("epk,p->ek", self.part_pos[:, m], wt) / wt.sum()
+                # part_pos[:, m] (a boolean mask on axis 1 is slow) with its memory layout,
+                # (particle, epoch, xy), so that einsum runs the same loops on it
+                x = np.take(by_part, np.flatnonzero(m), 0).transpose(1, 0, 2)
+                out[:, j] = np.einsum("epk,p->ek", x, wt) / wt.sum()
         return out
 
     @property
