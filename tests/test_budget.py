@@ -90,3 +90,27 @@ def test_saved_instance_is_the_same_problem() -> None:
         assert a.status == b.status == "optimal"
         assert a.objective == b.objective and a.bound == b.bound
         assert a.info["iterations"] == b.info["iterations"]
+
+
+@pytest.mark.parametrize(
+    ("backend", "options", "message"),
+    [
+        (milp, {"no_such_option": 1}, "options: no_such_option: not a HiGHS option"),
+        (milp, {"presolve": 5}, "options: presolve: not a HiGHS option, or 5 is not a valid"),
+        (cpsat, {"no_such_option": 1}, "options: no_such_option: not a CP-SAT parameter"),
+        (cpsat, {"cut_level": "x"}, "options: cut_level: 'x' is not a valid value"),
+    ],
+)
+def test_bad_backend_options_are_refused_by_name(
+    backend: object, options: dict[str, object], message: str
+) -> None:
+    pr = tiny_problem(0, agents=2, horizon=2, objective="rate")
+    with pytest.raises(ValueError, match=message):
+        backend.solve(pr, Budget(time_limit=5, options=options))  # type: ignore[attr-defined]
+
+
+def test_valid_backend_options_pass_the_check() -> None:
+    pr = tiny_problem(0, agents=2, horizon=2, objective="rate")
+    assert milp.solve(pr, Budget(time_limit=5, options={"mip_rel_gap": 1e-7})).status == "optimal"
+    res = cpsat.solve(pr, Budget(time_limit=5, options={"cut_level": 0}))
+    assert res.status == "optimal"

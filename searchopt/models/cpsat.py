@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import time
+from typing import Any
 
 import numpy as np
 from ortools.sat.python import cp_model
@@ -32,6 +33,22 @@ SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 
 def _int_list(a: Array) -> str:
     return ",".join(map(str, a.tolist()))
+
+
+def _option(p: Any, k: str, v: Any) -> None:
+    """One of ``Budget.options`` set on the CP-SAT parameters ``p``; bad names and values are
+    refused with the option's name (CP-SAT's own errors do not name it)."""
+    if not hasattr(p, k):
+        raise ValueError(f"options: {k}: not a CP-SAT parameter")
+    try:
+        if isinstance(v, list):
+            getattr(p, k).extend(v)
+        elif k == "search_branching" and isinstance(v, str):
+            setattr(p, k, getattr(cp_model, v))
+        else:
+            setattr(p, k, v)
+    except (TypeError, ValueError, AttributeError) as e:
+        raise ValueError(f"options: {k}: {v!r} is not a valid value") from e
 
 
 class _Recorder(cp_model.CpSolverSolutionCallback):
@@ -169,12 +186,7 @@ class CpsatBackend:
         p.max_time_in_seconds = max(time_limit, 1e-3)
         p.catch_sigint_signal = False  # its own handler aborts when the solve runs in a thread
         for k, v in self.budget.options.items():
-            if isinstance(v, list):
-                getattr(p, k).extend(v)
-                continue
-            if k == "search_branching":
-                v = getattr(cp_model, v) if isinstance(v, str) else v
-            setattr(p, k, v)
+            _option(p, k, v)
         sol.best_bound_callback = lambda b: self.events.append(
             (time.perf_counter(), None, self.unscale(b))
         )

@@ -19,6 +19,7 @@ import math
 import os
 import sys
 import time
+from typing import Any
 
 import highspy
 import numpy as np
@@ -100,6 +101,12 @@ def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
     return h
 
 
+def _option(h: highspy.Highs, name: str, val: Any) -> None:
+    """One of ``Budget.options`` set on ``h``; an unknown name or a bad value is refused."""
+    if h.setOptionValue(name, val) != highspy.HighsStatus.kOk:
+        raise ValueError(f"options: {name}: not a HiGHS option, or {val!r} is not a valid value")
+
+
 def _limit(h: highspy.Highs, deadline: float, mip: bool = False) -> None:
     """HiGHS's LP time limit counts from the object's creation (add the run time so far), its
     MIP time limit from the start of each run (measured, HiGHS 1.16: adding the run time there
@@ -114,6 +121,10 @@ class RouteBranching:
     def __init__(self, md: ModelData, budget: Budget, sequence_bound: bool = False) -> None:
         self.md, self.budget = md, budget
         self.lp = _highs(md, False, budget)  # first: it sends HiGHS's banner to /dev/null
+        probe = _new_highs()  # the options go to the route-fixed MIPs: checked now, not there
+        probe.setOptionValue("output_flag", False)
+        for name, val in budget.options.items():
+            _option(probe, name, val)
         # opt-in: tighter node bounds under slew, but slower on the library (exact-tried.md)
         self.seq = SequenceBound(md) if sequence_bound and applies(md) else None
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
@@ -303,7 +314,7 @@ class RouteBranching:
         if self.mip is None:
             self.mip = _highs(self.md, True, self.budget)
             for name, val in self.budget.options.items():
-                self.mip.setOptionValue(name, val)
+                _option(self.mip, name, val)
             idx = np.arange(self.md.n, dtype=np.int32)
             self.mip.changeColsCost(self.md.n, idx, self.c)
             k = len(self.md.rows)  # rows added since (OA cuts) go in as well
