@@ -106,9 +106,12 @@ def scenario_problem(
 def paper_problem(
     slew: float | None = None, agents: int = 4, steps: int = 40, objective: str = "rate"
 ) -> HorizonProblem:
-    """Paper scale: 75 km, 70 x 70 grid, horizon 3 (experiments/scenarios/paper.toml)."""
+    """Paper scale: 75 km, 70 x 70 grid, horizon 3, from paper-uncalibrated.toml: the paper
+    scenario as the library was first built on it (issue 10 later set paper.toml's grid mass to
+    0), so that a regenerated library holds the same instances and its times stay comparable."""
     sensor: dict[str, object] = {} if slew is None else {"slew_km": slew}
-    return scenario_problem("paper", agents, steps, sensor=sensor, planner={"objective": objective})
+    planner = {"objective": objective}
+    return scenario_problem("paper-uncalibrated", agents, steps, sensor=sensor, planner=planner)
 
 
 def instances() -> dict[str, Callable[[], HorizonProblem]]:

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from searchopt.evaluate import evaluate
-from searchopt.library import paper_problem
+from searchopt.library import instances, paper_problem
 from searchopt.models import bruteforce, cpsat, milp
 from searchopt.problem import HorizonProblem
 from searchopt.registry import Budget, get, solver_names
@@ -82,3 +82,11 @@ def test_registered_solver_on_tiny(name: str) -> None:
     assert r.objective <= best.objective * (1 + 1e-6)
     if get(name).exact and name != "sequential-exact":
         assert math.isclose(r.objective, best.objective, rel_tol=1e-6)
+
+
+@pytest.mark.parametrize("name", ["tiny-2a-h2-slew-reward", "small-2a-h2-rate", "paper-2a-h3-rate"])
+def test_builders_reproduce_the_committed_instances(name: str, tmp_path: Path) -> None:
+    """A regenerated library holds the same problems, byte for byte (the simulator, the scenario
+    the paper instances are built from and the JSON writer all unchanged)."""
+    instances()[name]().save(tmp_path / "x.json")
+    assert (tmp_path / "x.json").read_bytes() == (INST / f"{name}.json").read_bytes()
