@@ -110,7 +110,7 @@ def paper_problem(
     scenario as the library was first built on it (issue 10 later set paper.toml's grid mass to
     0), so that a regenerated library holds the same instances and its times stay comparable."""
     sensor: dict[str, object] = {} if slew is None else {"slew_km": slew}
-    planner = {"objective": objective}
+    planner: dict[str, object] = {"objective": objective}
     return scenario_problem("paper-uncalibrated", agents, steps, sensor=sensor, planner=planner)
 
 
