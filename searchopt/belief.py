@@ -105,12 +105,16 @@ class Motion:
         free path has the law of the path reflected at every step (eq 2 holds by construction).
         """
         dt = np.diff(np.concatenate([[0.0], np.asarray(offsets, float)]))
-        free = np.broadcast_to(pos, (len(dt), *pos.shape)).copy()
         if self.kind == "random_walk" and self.noise > 0:
-            free += np.cumsum(
-                rng.normal(0.0, 1.0, free.shape) * (self.noise * np.sqrt(dt))[:, None, None], axis=0
-            )
-        elif self.kind == "ncv":
+            # in place, same values bit for bit: standard_normal is normal(0, 1)'s stream
+            # (0 + 1 x = x), and pos + cumsum is the sum the broadcast copy took (addition commutes)
+            z = rng.standard_normal((len(dt), *pos.shape))
+            z *= (self.noise * np.sqrt(dt))[:, None, None]
+            np.cumsum(z, axis=0, out=z)
+            z += pos
+            return _fold(z, np.array([self.width, self.height]))
+        free = np.broadcast_to(pos, (len(dt), *pos.shape)).copy()
+        if self.kind == "ncv":
             v = np.broadcast_to(vel, free.shape).copy()
             if self.noise > 0:
                 v = v + np.cumsum(
