@@ -24,6 +24,16 @@ from .sensor import TOL, within
 Array = np.ndarray
 
 
+def _offsets(n: Array) -> Array:
+    """0..n[0]-1, 0..n[1]-1, ...: each position's index within its run (a CSR expansion)."""
+    return np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)
+
+
+def _ranges(lo: Array, n: Array) -> Array:
+    """lo[0]..lo[0]+n[0]-1, lo[1]..lo[1]+n[1]-1, ...: the runs of n[i] ids from each lo[i]."""
+    return np.repeat(lo, n) + _offsets(n)
+
+
 @dataclass(frozen=True, eq=False)
 class LookTable:
     problem: HorizonProblem
@@ -56,7 +66,7 @@ class LookTable:
         """Candidate ids of the given slots, slot by slot."""
         slots = np.asarray(slots, int)
         lo, n = self.slot_ptr[slots], np.diff(self.slot_ptr)[slots]
-        return np.arange(int(n.sum())) + np.repeat(lo - (np.cumsum(n) - n), n)
+        return _ranges(lo, n)
 
     # the schedulers call gains/apply per epoch: plain-int pointers and the factors 1 - P_D
     # (the same doubles as computed one by one) spare numpy's per-scalar cost on that path
@@ -155,7 +165,7 @@ def _pieces(ends: Array, r: float) -> tuple[Array, Array, Array, Array, Array]:
     p0, q0 = ends[:, :2], ends[:, 2:]
     k = np.maximum(1, np.ceil(np.linalg.norm(q0 - p0, axis=1) / r).astype(int))
     seg = np.repeat(np.arange(len(ends)), k)
-    m = np.arange(len(seg)) - np.repeat(np.cumsum(k) - k, k)  # piece index within its segment
+    m = _offsets(k)  # piece index within its segment
     dv = (q0 - p0)[seg]
     sa = p0[seg] + (m / k[seg])[:, None] * dv
     sb = p0[seg] + ((m + 1) / k[seg])[:, None] * dv
@@ -224,10 +234,10 @@ def _box_points(pr: HorizonProblem, x: Array, lo: Array, hi: Array) -> tuple[Arr
     # one run of consecutive cells per (box, cell row): rows by0..by1, columns bx0..bx1
     rows = by1 - by0 + 1
     b = np.repeat(np.arange(len(lo)), rows)
-    row = by0[b] + np.arange(len(b)) - np.repeat(np.cumsum(rows) - rows, rows)
+    row = _ranges(by0, rows)
     start, stop = ptr[row * g.nx + bx0[b]], ptr[row * g.nx + bx1[b] + 1]
     cnt = stop - start
-    pos = np.arange(int(cnt.sum())) + np.repeat(start - (np.cumsum(cnt) - cnt), cnt)
+    pos = _ranges(start, cnt)
     return np.repeat(b, cnt), order[pos]
 
 
@@ -241,7 +251,7 @@ def _box_cells(pr: HorizonProblem, lo: Array, hi: Array) -> tuple[Array, Array, 
     nx, ny = np.maximum(ix1 - ix0 + 1, 0), np.maximum(iy1 - iy0 + 1, 0)
     cnt = nx * ny
     b = np.repeat(np.arange(len(lo)), cnt)
-    j = np.arange(int(cnt.sum())) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    j = _offsets(cnt)
     ix, iy = ix0[b] + j % nx[b], iy0[b] + j // nx[b]
     cell = iy * g.nx + ix
     return b, cell, pr.cell_centres[cell]
@@ -281,7 +291,7 @@ class BinIndex:
         tot = int(cnt.sum())
         if tot == 0:
             return np.zeros(0, int), np.zeros(0, int)
-        pos = np.arange(tot) + np.repeat(lo - (np.cumsum(cnt) - cnt), cnt)
+        pos = _ranges(lo, cnt)
         i = np.repeat(np.tile(np.arange(len(q)), 3), cnt)
         qx, qy = np.ascontiguousarray(q[:, 0]), np.ascontiguousarray(q[:, 1])
         dx, dy = self.sx[pos] - qx[i], self.sy[pos] - qy[i]
@@ -344,7 +354,7 @@ def _particle_pairs(
         ptr = np.concatenate([[0], np.cumsum(np.bincount(qi, minlength=len(first)))])
         n = ptr[of + 1] - ptr[of]
         i = np.repeat(np.arange(len(points)), n)
-        j = qj[order[np.arange(int(n.sum())) + np.repeat(ptr[of] - (np.cumsum(n) - n), n)]]
+        j = qj[order[_ranges(ptr[of], n)]]
     at = pr.part_pos[epochs[i], live[j]]
     dx, dy = at[:, 0] - points[:, 0][i], at[:, 1] - points[:, 1][i]
     keep = within(dx * dx + dy * dy, radius)
@@ -375,7 +385,7 @@ def _fov_cells(
     ptr, disc = _cell_discs(pr.grid, radius)
     cell = ci[rep[k]]
     n = ptr[cell + 1] - ptr[cell]
-    cj = disc[np.arange(int(n.sum())) + np.repeat(ptr[cell] - (np.cumsum(n) - n), n)]
+    cj = disc[_ranges(ptr[cell], n)]
     o = np.flatnonzero(~at_cell)
     lo, co = pr.grid.cells_within(aims[rep[o]], radius)
     return np.concatenate([np.repeat(k, n), o[lo]]), np.concatenate([cj, co])
