@@ -108,14 +108,8 @@ class ScheduleScorer:
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
         if lt is None:
             raise ValueError("the coupled scorer needs the look table of every path")
-        rewards, choices = tree_greedy(lt, a, u)
-        if path_rate(pr):
-            # eq 18 as written: the path's own looks; the committed stretch (the tree's root) is
-            # scheduled once, before any branch, so its greedy reward is one number for all paths
-            last = pr.agents[a].last_aim
-            root = lt.node_slots[a][0]
-            lst = None if last is None else np.asarray(last, float)
-            rewards = rewards - greedy_slots(lt, root, u.copy(), lst, -1)[1]
+        # eq 18 as written ("path"): the path's own looks, the committed stretch's taken off
+        rewards, choices = tree_greedy(lt, a, u, own=path_rate(pr))
         return PathScores(rewards, choices)
 
 

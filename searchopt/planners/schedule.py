@@ -55,11 +55,12 @@ def greedy_slots(
     return ch, acc, last, last_e
 
 
-def tree_greedy(lt: LookTable, a: int, u0: Array) -> tuple[Array, list[Array]]:
+def tree_greedy(lt: LookTable, a: int, u0: Array, own: bool = False) -> tuple[Array, list[Array]]:
     """Chronological greedy on every route of agent a: (rewards per route, choices per route).
 
     Shared prefixes are scheduled once. A choice array holds one candidate id (or -1, idle) per
-    route slot.
+    route slot. ``own``: the rewards of the looks after the tree's root only (the root, the
+    committed stretch, is scheduled once before any branch: eq 18 as written).
     """
     pr = lt.problem
     nodes = pr.nodes(a)
@@ -80,6 +81,8 @@ def tree_greedy(lt: LookTable, a: int, u0: Array) -> tuple[Array, list[Array]]:
             stack.append((kid, u if i == len(kids) - 1 else u.copy(), last, last_e, acc + got))
     routes = pr.routes(a)
     rewards = np.array([node_reward[r.nodes[-1]] for r in routes])
+    if own:
+        rewards = rewards - node_reward[0]
     choices = [np.concatenate([node_choice[n] for n in r.nodes]) for r in routes]
     return rewards, choices
 
