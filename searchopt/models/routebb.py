@@ -121,10 +121,11 @@ class RouteBranching:
     def __init__(self, md: ModelData, budget: Budget, sequence_bound: bool = False) -> None:
         self.md, self.budget = md, budget
         self.lp = _highs(md, False, budget)  # first: it sends HiGHS's banner to /dev/null
-        probe = _new_highs()  # the options go to the route-fixed MIPs: checked now, not there
-        probe.setOptionValue("output_flag", False)
-        for name, val in budget.options.items():
-            _option(probe, name, val)
+        if budget.options:  # they go to the route-fixed MIPs: checked now, not there
+            probe = _new_highs()
+            probe.setOptionValue("output_flag", False)
+            for name, val in budget.options.items():
+                _option(probe, name, val)
         # opt-in: tighter node bounds under slew, but slower on the library (exact-tried.md)
         self.seq = SequenceBound(md) if sequence_bound and applies(md) else None
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
