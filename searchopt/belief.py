@@ -110,9 +110,13 @@ class Motion:
             # (0 + 1 x = x), and pos + cumsum is the sum the broadcast copy took (addition commutes)
             z = rng.standard_normal((len(dt), *pos.shape))
             z *= (self.noise * np.sqrt(dt))[:, None, None]
-            np.cumsum(z, axis=0, out=z)
+            # cumsum over epochs as one add per epoch: the same sequential sums bit for bit,
+            # without cumsum's axis-0 loop (7x slower on (epochs, particles, 2))
+            for i in range(1, len(z)):
+                z[i] += z[i - 1]
             z += pos
-            return _fold(z, np.array([self.width, self.height]))
+            _fold_into(z, np.array([self.width, self.height]))
+            return z
         free = np.broadcast_to(pos, (len(dt), *pos.shape)).copy()
         if self.kind == "ncv":
             v = np.broadcast_to(vel, free.shape).copy()
@@ -134,16 +138,24 @@ class Motion:
 
 def _fold(x: Array, hi: float | Array) -> Array:
     """Reflect coordinates into [0, hi] (any number of bounces; ``hi`` broadcasts against x)."""
+    out = np.array(x, float)
+    _fold_into(out, hi)
+    return out
+
+
+def _fold_into(out: Array, hi: float | Array) -> None:
+    """:func:`_fold` in place on a float array."""
     # the fold is the identity on (0, hi] bit for bit (fmod of 0 < x < 2 hi is x), and most
     # coordinates are inside: fold only the others (0 itself too: mod turns -0.0 into +0.0)
-    out = np.array(x, float)
-    top = np.broadcast_to(np.asarray(hi, float), out.shape)
+    h = np.asarray(hi, float)
+    if out.size == 0 or (out.min() > 0.0 and out.max() <= h.min()):
+        return  # all inside, found by two reductions (a mask against hi's (2,) is 10x slower)
+    top = np.broadcast_to(h, out.shape)
     away = ~((out > 0.0) & (out <= top))
     if away.any():
-        h = top[away]
-        y = np.mod(out[away], 2 * h)
-        out[away] = np.minimum(np.where(y > h, 2 * h - y, y), h)
-    return out
+        t = top[away]
+        y = np.mod(out[away], 2 * t)
+        out[away] = np.minimum(np.where(y > t, 2 * t - y, y), t)
 
 
 @dataclass

@@ -280,3 +280,35 @@ def test_ncv_motion():
         np.random.default_rng(0),
     )
     np.testing.assert_allclose(pred[:, 0], [[0.1, 2.0], [0.5, 2.0]])
+
+
+def _fold_everywhere(x, hi):
+    """The textbook fold, applied to every coordinate (no inside shortcut)."""
+    y = np.mod(x, 2 * hi)
+    return np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
+
+
+@pytest.mark.parametrize("start", ["inside", "walls", "top"])
+def test_random_walk_paths_equal_the_plain_draw_cumsum_and_fold(start):
+    # Motion.paths (epoch-by-epoch cumulation, fold skipped when all inside) gives the floats of
+    # normal draws scaled, np.cumsum over epochs, added to the start and folded everywhere
+    w, h = 6.0, 4.0  # unequal sides: the all-inside test must use each axis's own side
+    rng = np.random.default_rng(5)
+    pos = rng.random((300, 2)) * [w, h]
+    if start == "walls":
+        pos[:4] = [[0.0, 1.0], [w, h], [1e-300, 2.0], [5.5, 3.999]]
+    if start == "top":  # every coordinate in (0, w], some y beyond h: folded all the same
+        pos[:, 0], pos[:, 1] = 1.0 + 4.0 * pos[:, 0] / w, h - 1e-3
+    m = Motion("random_walk", {"inside": 1e-4, "top": 0.01, "walls": 0.3}[start], w, h)
+    off = np.array([0.0, 15.0, 30.0, 60.0, 75.0])
+    got = m.paths(pos, np.zeros_like(pos), off, np.random.default_rng(9))
+    r = np.random.default_rng(9)
+    dt = np.diff(np.concatenate([[0.0], off]))
+    z = r.normal(0.0, 1.0, (len(off), *pos.shape)) * (m.noise * np.sqrt(dt))[:, None, None]
+    want = _fold_everywhere(pos + np.cumsum(z, axis=0), np.array([w, h]))
+    np.testing.assert_array_equal(got, want)
+    assert (got[:, :, 0] <= w).all() and (got[:, :, 1] <= h).all() and (got >= 0).all()
+    if start != "inside":
+        assert (got[-1] != pos + np.cumsum(z, axis=0)[-1]).any()  # some were folded
+    else:
+        assert got.min() > 0 and got[..., 0].max() <= w  # the shortcut's case
