@@ -241,7 +241,9 @@ def pruning_mass(
     ``vertex_mass(graph, [cells, parts], [cell_w, part_w], r_for)``, and cheaply.
 
     The cell part is one sparse product with the (vertex, cell) pairs within r_for, found once
-    per graph and grid by the same kd-tree test; the particles are joined afresh. The sum then
+    per graph and grid by the same kd-tree test; the particles are joined afresh, by a bin table
+    of the vertices (:class:`_VertexBins`: the kd-tree's pairs, or vertex_mass when a pair is
+    within rounding of r_for). The sum then
     runs in another order than vertex_mass's, so it may differ in the last bits: by at most
     ``4 n u`` of itself for n non-negative terms (u = 2^-53, a bound for any summation order).
     Every decision dynamic_graph takes (mass >= threshold; the min_vertices largest) is checked
@@ -255,14 +257,17 @@ def pruning_mass(
 
     if act.size == 0 or (cell_w < 0).any() or (part_w < 0).any():
         return exact()
-    tree, inc = _cell_incidence(graph, cells, r_for)
+    inc, bins = _cell_incidence(graph, cells, r_for)
     mass = np.zeros(graph.positions.shape[0])
     terms = np.zeros(graph.positions.shape[0])
-    mass[act], terms[act] = inc @ cell_w, np.diff(inc.indptr)
+    mass[act], terms[act] = inc @ cell_w, bins.cell_terms
     if len(parts):
-        sdm = tree.sparse_distance_matrix(cKDTree(parts), r_for, output_type="ndarray")
-        mass[act] += np.bincount(sdm["i"], weights=part_w[sdm["j"]], minlength=act.size)
-        terms[act] += np.bincount(sdm["i"], minlength=act.size)
+        near = bins.pairs(parts)
+        if near is None:  # a particle within rounding of some vertex's r_for
+            return exact()
+        vi, pj = near
+        mass[act] += np.bincount(vi, weights=part_w[pj], minlength=act.size)
+        terms[act] += np.bincount(vi, minlength=act.size)
     slack = 4.0 * terms * 2.0**-53 * mass
     free = graph.active.copy()
     free[np.asarray(keep, np.int64)] = False  # kept whatever their mass
@@ -282,8 +287,8 @@ def pruning_mass(
 _INCIDENCE: weakref.WeakKeyDictionary[Graph, dict[Any, Any]] = weakref.WeakKeyDictionary()
 
 
-def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[cKDTree, Any]:
-    """kd-tree of the active vertices and the CSR (vertex, cell) pairs within r_for."""
+def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[Any, _VertexBins]:
+    """The CSR (vertex, cell) pairs within r_for (kd-tree test) and the vertices' bin table."""
     memo = _INCIDENCE.setdefault(graph, {})
     key = (cells.tobytes(), r_for)
     if key not in memo:
@@ -294,9 +299,64 @@ def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[cKDT
         inc = csr_matrix(
             (np.ones(len(sdm)), (sdm["i"], sdm["j"])), shape=(act.size, cells.shape[0])
         )
-        memo[key] = (tree, inc)
-    out: tuple[cKDTree, Any] = memo[key]
+        bins = _VertexBins(graph.positions[act], r_for, np.diff(inc.indptr).astype(float))
+        memo[key] = (inc, bins)
+    out: tuple[Any, _VertexBins] = memo[key]
     return out
+
+
+class _VertexBins:
+    """The (vertex, point) pairs within ``r`` (inclusive) of fixed vertices (one or more), binned.
+
+    Square bins of side r / 2; each vertex is listed in every bin its disc's bounding square
+    (widened by ``slack``, far above rounding) touches, so a point's own bin lists every vertex
+    within r of it. Pairs are decided on d^2 = dx^2 + dy^2 against r^2, the kd-tree's test;
+    a pair within ``margin`` of r^2 (far above either test's rounding) is not decided: then
+    :meth:`pairs` returns None and the caller asks the kd-tree. Building a kd-tree of the
+    particles and joining two trees was 4x the time of this for the paper's 1500 particles.
+    """
+
+    def __init__(self, pos: FloatArray, r: float, cell_terms: FloatArray) -> None:
+        self.r, self.cell_terms = r, cell_terms
+        self.x, self.y = pos[:, 0].copy(), pos[:, 1].copy()  # contiguous for the gathers
+        span = float(np.abs(pos).max()) + r
+        self.margin = 1e-12 * span * span
+        self.slack = 1e-6 * span + self.margin / r  # beyond any point a margin within reach
+        self.side = r / 2.0
+        self.lo = pos.min(axis=0) - r - self.slack
+        first = np.floor((pos - r - self.slack - self.lo) / self.side).astype(np.int64)
+        last = np.floor((pos + r + self.slack - self.lo) / self.side).astype(np.int64)
+        self.shape = last.max(axis=0, initial=0) + 1  # bins per axis (x, y)
+        span_x, span_y = (last - first + 1).T
+        count = span_x * span_y
+        v = np.repeat(np.arange(len(pos)), count)
+        k = np.arange(v.size) - np.repeat(np.cumsum(count) - count, count)  # rank in its block
+        bx = first[v, 0] + k % span_x[v]
+        by = first[v, 1] + k // span_x[v]
+        bid = by * self.shape[0] + bx
+        order = np.argsort(bid, kind="stable")
+        n_bins = int(self.shape[0] * self.shape[1])
+        self.ptr = np.concatenate([[0], np.cumsum(np.bincount(bid, minlength=n_bins))])
+        self.vert = v[order]
+
+    def pairs(self, pts: FloatArray) -> tuple[IntArray, IntArray] | None:
+        """(vertex, point) index pairs with the point within r of the vertex, or None."""
+        cell = (pts - self.lo) / self.side  # clipped to >= 0 before the cast: a floor
+        ix = np.clip(cell[:, 0], 0, self.shape[0] - 1).astype(np.int64)
+        iy = np.clip(cell[:, 1], 0, self.shape[1] - 1).astype(np.int64)
+        b = iy * self.shape[0] + ix
+        start = self.ptr[b]
+        count = self.ptr[b + 1] - start
+        pj = np.repeat(np.arange(len(pts)), count)
+        vi = self.vert[np.arange(pj.size) + np.repeat(start + count - np.cumsum(count), count)]
+        dx = self.x[vi] - pts[:, 0][pj]
+        dy = self.y[vi] - pts[:, 1][pj]
+        d2 = dx * dx + dy * dy
+        rr = self.r * self.r
+        if (np.abs(d2 - rr) <= self.margin).any():
+            return None
+        ok = d2 <= rr
+        return vi[ok], pj[ok]
 
 
 def dynamic_graph(

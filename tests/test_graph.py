@@ -428,3 +428,30 @@ def test_pruning_mass_prunes_as_vertex_mass(seed: int, n_parts: int, min_v: int)
     t = float(ref[ref > 0][0])
     got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, [], 0)
     assert np.array_equal(got, ref)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.sampled_from([0.7, 3.0]))
+def test_vertex_bins_pairs_are_the_kd_tree_pairs(seed: int, r: float) -> None:
+    # the bin table's pairs against scipy's kd-tree join, points outside the vertices' reach too
+    from scipy.spatial import cKDTree
+
+    from searchopt.graph import _VertexBins
+
+    rng = np.random.default_rng(seed)
+    g = hex_lattice(30.0, 20.0, R_FOR)
+    act = np.flatnonzero(rng.random(len(g.positions)) < 0.7)
+    if act.size == 0:
+        act = np.array([0])
+    pos = g.positions[act]
+    pts = np.column_stack([rng.uniform(-10, 40, 2000), rng.uniform(-10, 30, 2000)])
+    bins = _VertexBins(pos, r, np.zeros(len(pos)))
+    got = bins.pairs(pts)
+    assert got is not None
+    sdm = cKDTree(pos).sparse_distance_matrix(cKDTree(pts), r, output_type="ndarray")
+    assert sorted(zip(*got, strict=True)) == sorted(zip(sdm["i"], sdm["j"], strict=True))
+    assert len(sdm) > 20
+    # a point exactly r from a vertex is inside for the kd-tree; the bins cannot certify it
+    edge = pos[:1] + [[r, 0.0]]
+    assert bins.pairs(np.concatenate([pts, edge])) is None
+    assert len(bins.pairs(np.zeros((0, 2)))[0]) == 0
