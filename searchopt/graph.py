@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 from scipy.sparse import coo_matrix, csr_matrix
-from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import Delaunay, QhullError, cKDTree
 
 FloatArray = npt.NDArray[np.float64]
@@ -43,11 +43,13 @@ class Graph:
         pos = np.array(self.positions, dtype=np.float64).reshape(-1, 2)
         act = np.array(self.active, dtype=bool).reshape(-1)
         e = np.sort(np.array(self.edges, dtype=np.int64).reshape(-1, 2), axis=1)
-        e = np.unique(e, axis=0).reshape(-1, 2)
         if act.shape[0] != pos.shape[0] or not np.isfinite(pos).all():
             raise ValueError("positions must be finite (V, 2) and active must be (V,)")
         if e.size and ((e[:, 0] == e[:, 1]).any() or e.min() < 0 or e.max() >= len(pos)):
             raise ValueError("edges must join two distinct existing vertices")
+        # unique rows in lexicographic order, as np.unique(axis=0) (5x its speed on G_k)
+        key = np.unique(e[:, 0] * len(pos) + e[:, 1])
+        e = np.column_stack([key // len(pos), key % len(pos)]).reshape(-1, 2)
         if not act[e].all():
             raise ValueError("edges must join active vertices")
         for name, arr in (("positions", pos), ("edges", e), ("active", act)):
@@ -97,10 +99,27 @@ class Graph:
 
 
 def _n_components(n: int, edges: IntArray) -> tuple[int, IntArray]:
-    """Connected components of the graph on ``0..n-1`` with the given edge rows."""
-    adj = coo_matrix((np.ones(len(edges)), (edges[:, 0], edges[:, 1])), shape=(n, n))
-    ncomp, labels = connected_components(adj, directed=False)
-    return int(ncomp), labels.astype(np.int64)
+    """Connected components of the graph on ``0..n-1`` with the given edge rows, labelled in
+    the order of their smallest vertex (scipy's connected_components labels, whose MST tie
+    order _join_components inherits): hooking to the smaller root, then pointer jumping, until
+    every edge has one root (vectorised; scipy's input checks were 3x the work on G_k)."""
+    p = np.arange(n)
+    u, v = edges[:, 0], edges[:, 1]
+    while True:
+        pu, pv = p[u], p[v]
+        if (pu == pv).all():
+            break
+        m = np.minimum(pu, pv)  # p[x] <= x throughout, so each component's root is its minimum
+        np.minimum.at(p, pu, m)
+        np.minimum.at(p, pv, m)
+        while True:
+            pp = p[p]
+            if (pp == p).all():
+                break
+            p = pp
+    root = p == np.arange(n)
+    rank = np.cumsum(root) - 1
+    return int(root.sum()), rank[p].astype(np.int64)
 
 
 def _box(width: float, height: float, r_for: float, origin: Sequence[float]) -> FloatArray:
@@ -403,15 +422,30 @@ def dynamic_graph(
 _LAST: weakref.WeakKeyDictionary[Graph, tuple[bytes, Graph]] = weakref.WeakKeyDictionary()
 
 
+SMALL = 256  # survivors up to which every pair is a candidate join (a 2 ms Delaunay otherwise)
+PRIM = 64  # components up to which the join's spanning tree is found here (not by scipy)
+
+
 def _surviving(base: Graph, alive: BoolArray) -> Graph:
-    """The graph on the ``alive`` vertices of ``base``, components joined (see dynamic_graph)."""
+    """The graph on the ``alive`` vertices of ``base``, components joined (see dynamic_graph).
+
+    Up to SMALL survivors the join is tried on all pairs: when the components' spanning tree
+    on them is unique, it is the one on the Delaunay edges too (each of its edges is the one
+    shortest across a cut, so every shortest pair of its two components is Gabriel, hence
+    Delaunay; every other pair is strictly the longest of a cycle either way), so the Delaunay
+    step (and scipy's tie order) is skipped.
+    """
     idx = np.flatnonzero(alive)
     sub = base.edges[alive[base.edges].all(axis=1)]
     local = np.searchsorted(idx, sub)
     ncomp, labels = _n_components(idx.size, local)
     if ncomp > 1:
         pts = base.positions[idx]
-        extra = _join_components(pts, labels, ncomp, _delaunay_pairs(pts))
+        extra = None
+        if idx.size <= SMALL and ncomp <= PRIM:
+            extra = _join(pts, labels, ncomp, _all_pairs(idx.size), only_unique=True)
+        if extra is None:
+            extra = _join_components(pts, labels, ncomp, _delaunay_pairs(pts))
         if extra.shape[0] != ncomp - 1:  # points dropped by Qhull (duplicates): use all pairs
             extra = _join_components(pts, labels, ncomp, _all_pairs(idx.size))
         sub = np.concatenate([sub, idx[extra]])
@@ -430,12 +464,28 @@ def _delaunay_pairs(pts: FloatArray) -> IntArray:
         simp = Delaunay(pts).simplices
     except QhullError:
         return _all_pairs(pts.shape[0])
-    tri = np.concatenate([simp[:, [0, 1]], simp[:, [1, 2]], simp[:, [0, 2]]])
-    return np.unique(np.sort(tri, axis=1), axis=0).astype(np.int64)
+    tri = np.sort(np.concatenate([simp[:, [0, 1]], simp[:, [1, 2]], simp[:, [0, 2]]]), axis=1)
+    key = np.unique(tri[:, 0].astype(np.int64) * pts.shape[0] + tri[:, 1])  # lexicographic
+    return np.column_stack([key // pts.shape[0], key % pts.shape[0]])
 
 
 def _join_components(pts: FloatArray, labels: IntArray, ncomp: int, cand: IntArray) -> IntArray:
     """Shortest candidate edges forming a spanning tree over the components (Kruskal)."""
+    out = _join(pts, labels, ncomp, cand)
+    assert out is not None  # only only_unique refuses
+    return out
+
+
+def _join(
+    pts: FloatArray, labels: IntArray, ncomp: int, cand: IntArray, only_unique: bool = False
+) -> IntArray | None:
+    """Shortest candidate edges forming a spanning tree over the components (Kruskal).
+
+    Per pair of components its shortest candidate (ties: the first in ``cand``'s order); with
+    at most PRIM components the tree is found by Prim on the dense component matrix, and kept
+    when it is the only minimum spanning tree; else scipy's minimum_spanning_tree finds one
+    (ties broken its way). ``only_unique``: None instead of scipy's tree.
+    """
     la, lb = labels[cand[:, 0]], labels[cand[:, 1]]
     cross = la != lb
     cand, la, lb = cand[cross], la[cross], lb[cross]
@@ -444,12 +494,75 @@ def _join_components(pts: FloatArray, labels: IntArray, ncomp: int, cand: IntArr
     key = np.minimum(la, lb) * ncomp + np.maximum(la, lb)
     _, first = np.unique(key[order], return_index=True)
     best = order[first]  # shortest candidate per component pair, sorted by key
+    wt = length[best]
+    if ncomp <= PRIM:
+        # only_unique: the tree must be the only one by more than rounding, and every pair
+        # within rounding of the shortest of its two components' must be Gabriel (lattices
+        # have exact ties that rounding breaks: Delaunay holds all of them, or the choice
+        # among them could differ)
+        margin = 1e-9 * (1.0 + float(np.abs(pts).max())) if only_unique else 0.0
+        rows, unique = _prim(ncomp, la[best], lb[best], wt + 1.0, margin)  # scipy's weights
+        if unique and only_unique:
+            tied = length <= wt[np.searchsorted(key[best], key)] + margin
+            tied &= np.isin(key, key[best[rows]])
+            unique = _gabriel(pts, cand[tied], margin)
+        if unique:  # then any algorithm finds this tree, whatever its tie order
+            return np.asarray(cand[best[rows]], dtype=np.int64)
+    if only_unique:
+        return None
     # +1: csgraph ignores zero weights; a constant shift leaves every spanning tree's rank order.
-    w = coo_matrix((length[best] + 1.0, (la[best], lb[best])), shape=(ncomp, ncomp))
+    w = coo_matrix((wt + 1.0, (la[best], lb[best])), shape=(ncomp, ncomp))
     tree = minimum_spanning_tree(w).tocoo()
     row, col = tree.row.astype(np.int64), tree.col.astype(np.int64)
     tkey = np.minimum(row, col) * ncomp + np.maximum(row, col)
     return np.asarray(cand[best[np.searchsorted(key[best], tkey)]], dtype=np.int64)
+
+
+def _gabriel(pts: FloatArray, pairs: IntArray, margin: float) -> bool:
+    """Whether every pair's diametral disc, widened by ``margin``, holds no other point (then
+    the pair is an edge of every Delaunay triangulation of ``pts``)."""
+    mid = 0.5 * (pts[pairs[:, 0]] + pts[pairs[:, 1]])
+    rad = 0.5 * np.hypot(*(pts[pairs[:, 0]] - pts[pairs[:, 1]]).T)
+    d = np.hypot(pts[None, :, 0] - mid[:, None, 0], pts[None, :, 1] - mid[:, None, 1])
+    inside = d <= (rad + margin)[:, None]
+    inside[np.arange(len(pairs)), pairs[:, 0]] = False
+    inside[np.arange(len(pairs)), pairs[:, 1]] = False
+    return not inside.any()
+
+
+def _prim(
+    n: int, a: IntArray, b: IntArray, w: FloatArray, margin: float = 0.0
+) -> tuple[IntArray, bool]:
+    """Rows of the edges ``(a, b, w)`` forming a minimum spanning tree of nodes 0..n-1, grown
+    from node 0 (fewer than n - 1 when the edges do not connect them), and whether it is the
+    only one: every other edge longer by more than ``margin`` than each tree edge on the tree
+    path it closes.
+    """
+    dist = np.full((n, n), np.inf)
+    via = np.full((n, n), -1, np.int64)
+    dist[a, b] = dist[b, a] = w
+    via[a, b] = via[b, a] = np.arange(len(w))
+    path_max = np.zeros((n, n))  # longest tree edge on the tree path between two tree nodes
+    done = np.zeros(n, bool)
+    done[0] = True
+    near, edge = dist[0].copy(), via[0].copy()
+    out = []
+    for _ in range(n - 1):  # n components (a few): each step is vectorised over them
+        c = int(np.argmin(np.where(done, np.inf, near)))
+        if done[c] or not np.isfinite(near[c]):
+            break
+        e = int(edge[c])
+        parent = int(a[e]) if int(b[e]) == c else int(b[e])
+        path_max[c, done] = path_max[done, c] = np.maximum(path_max[parent, done], w[e])
+        out.append(e)
+        done[c] = True
+        closer = dist[c] < near
+        near[closer], edge[closer] = dist[c][closer], via[c][closer]
+    rows = np.asarray(out, dtype=np.int64)
+    other = np.ones(len(w), bool)
+    other[rows] = False
+    unique = len(rows) == n - 1 and bool((w[other] > path_max[a[other], b[other]] + margin).all())
+    return rows, unique
 
 
 def coverage_radius(

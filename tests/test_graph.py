@@ -455,3 +455,111 @@ def test_vertex_bins_pairs_are_the_kd_tree_pairs(seed: int, r: float) -> None:
     edge = pos[:1] + [[r, 0.0]]
     assert bins.pairs(np.concatenate([pts, edge])) is None
     assert len(bins.pairs(np.zeros((0, 2)))[0]) == 0
+
+
+# ------------------------------------- G_k join: the straightforward implementation it replaced
+
+
+def _old_surviving(base: Graph, alive: np.ndarray) -> np.ndarray:
+    """G_k's edges as first implemented: scipy components, every Delaunay edge a candidate,
+    the shortest per component pair, scipy's minimum spanning tree (weights + 1)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+    from scipy.spatial import Delaunay, QhullError
+
+    idx = np.flatnonzero(alive)
+    sub = base.edges[alive[base.edges].all(axis=1)]
+    local = np.searchsorted(idx, sub)
+    adj = coo_matrix((np.ones(len(local)), (local[:, 0], local[:, 1])), shape=(idx.size,) * 2)
+    ncomp, labels = connected_components(adj, directed=False)
+    pts = base.positions[idx]
+
+    def join(cand: np.ndarray) -> np.ndarray:
+        la, lb = labels[cand[:, 0]], labels[cand[:, 1]]
+        cross = la != lb
+        cand, la, lb = cand[cross], la[cross], lb[cross]
+        length = np.hypot(*(pts[cand[:, 0]] - pts[cand[:, 1]]).T)
+        order = np.argsort(length, kind="stable")
+        key = np.minimum(la, lb) * ncomp + np.maximum(la, lb)
+        _, first = np.unique(key[order], return_index=True)
+        best = order[first]
+        w = coo_matrix((length[best] + 1.0, (la[best], lb[best])), shape=(ncomp, ncomp))
+        tree = minimum_spanning_tree(w).tocoo()
+        tkey = np.minimum(tree.row, tree.col) * ncomp + np.maximum(tree.row, tree.col)
+        return cand[best[np.searchsorted(key[best], tkey)]]
+
+    every = np.column_stack(np.triu_indices(idx.size, k=1))
+    if ncomp > 1:
+        try:
+            simp = Delaunay(pts).simplices if idx.size >= 3 else None
+        except QhullError:
+            simp = None
+        if simp is None:
+            cand = every
+        else:
+            tri = np.concatenate([simp[:, [0, 1]], simp[:, [1, 2]], simp[:, [0, 2]]])
+            cand = np.unique(np.sort(tri, axis=1), axis=0)
+        extra = join(cand)
+        if extra.shape[0] != ncomp - 1:
+            extra = join(every)
+        sub = np.concatenate([sub, idx[extra]])
+    return np.unique(np.sort(sub, axis=1), axis=0).reshape(-1, 2)
+
+
+@settings(max_examples=120, deadline=None)
+@given(
+    st.integers(0, 2**31 - 1),
+    st.sampled_from(["hex", "square", "paper-hex", "paper-sq"]),
+    st.floats(0.05, 0.9),
+)
+def test_dynamic_graph_edges_are_the_first_implementations(seed: int, name: str, p: float):
+    # the same edges bit for bit, ties included (the square lattice is full of exact ties,
+    # the hex lattice of ties that rounding breaks), from a few survivors to most of them
+    base = {"paper-hex": PAPER_HEX, "paper-sq": PAPER_SQ}.get(name) or _BASES[name]
+    rng = np.random.default_rng(seed)
+    alive = base.active & (rng.random(len(base.positions)) < p)
+    if rng.random() < 0.5:  # clustered survivors: few components, long joins
+        c = base.positions[rng.integers(len(base.positions), size=3)]
+        d = np.linalg.norm(base.positions[:, None] - c[None], axis=2).min(axis=1)
+        alive = base.active & (d < rng.uniform(3, 12))
+    if alive.sum() == 0:
+        alive[0] = True
+    g = dynamic_graph(base, alive.astype(float), 0.5, [], min_vertices=0)
+    np.testing.assert_array_equal(g.active, alive)
+    np.testing.assert_array_equal(g.edges, _old_surviving(base, alive))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(1, 60), st.floats(0.0, 3.0))
+def test_components_are_scipys(seed: int, n: int, density: float) -> None:
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    from searchopt.graph import _n_components
+
+    rng = np.random.default_rng(seed)
+    e = rng.integers(n, size=(int(density * n), 2))
+    e = e[e[:, 0] != e[:, 1]].reshape(-1, 2)
+    want = connected_components(
+        coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(n, n)), directed=False
+    )
+    got = _n_components(n, e)
+    assert got[0] == want[0]
+    np.testing.assert_array_equal(got[1], want[1])
+
+
+def test_prim_tree_and_uniqueness_by_hand() -> None:
+    from searchopt.graph import _prim
+
+    # square 0-1-2-3 with a diagonal: sides 1, 2, 3, 4 and diagonal 2.5 -> tree 1, 2, 3
+    a, b = np.array([0, 1, 2, 3, 0]), np.array([1, 2, 3, 0, 2])
+    rows, unique = _prim(4, a, b, np.array([1.0, 2.0, 3.0, 4.0, 2.5]))
+    assert sorted(rows.tolist()) == [0, 1, 2] and unique
+    # diagonal 2 ties side 1-2 on the cycle 0-1-2: two trees
+    rows, unique = _prim(4, a, b, np.array([1.0, 2.0, 3.0, 4.0, 2.0]))
+    assert sorted(rows.tolist()) == [0, 2, 4] and not unique
+    # within the margin counts as a tie
+    assert not _prim(4, a, b, np.array([1.0, 2.0, 3.0, 4.0, 2.5]), margin=0.6)[1]
+    # not connected: a forest from node 0 only, never unique
+    rows, unique = _prim(4, np.array([0, 2]), np.array([1, 3]), np.array([1.0, 1.0]))
+    assert rows.tolist() == [0] and not unique
