@@ -66,6 +66,19 @@ class Graph:
         indptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
         return indptr, dst[order]
 
+    @cached_property
+    def adjacency(self) -> list[list[int]]:
+        """Each vertex's sorted neighbours as a list of ints (for walks built in Python)."""
+        indptr, indices = self._csr
+        flat = indices.tolist()
+        return [flat[a:b] for a, b in zip(indptr[:-1].tolist(), indptr[1:].tolist(), strict=True)]
+
+    @cached_property
+    def xy(self) -> list[list[float]]:
+        """``positions`` as a list of [x, y] floats (for arithmetic in Python)."""
+        out: list[list[float]] = self.positions.tolist()
+        return out
+
     def neighbors(self, v: int) -> IntArray:
         """Sorted indices of the vertices adjacent to ``v``."""
         indptr, indices = self._csr

@@ -10,6 +10,7 @@ rules are documented in models/README.md so that a JSON reader can recompute and
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -102,11 +103,12 @@ def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
     paths: list[tuple[int, ...]] = [(agent.committed[-1],)]
     prevs: list[int | None] = [prev]
+    adj = graph.adjacency
     for _ in range(horizon):
         nxt: list[tuple[int, ...]] = []
         nprev: list[int | None] = []
         for p, pv in zip(paths, prevs, strict=True):
-            nb = [int(u) for u in graph.neighbors(p[-1])]
+            nb = adj[p[-1]]
             fwd = [u for u in nb if u != pv] or nb
             for u in fwd:
                 nxt.append((*p, u))
@@ -116,8 +118,8 @@ def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple
 
 
 def _epochs_in(s: float, e: float, step: float) -> tuple[int, ...]:
-    first = int(np.ceil(s / step - EPOCH_EPS))
-    return tuple(k for k in range(first, int(np.ceil(e / step - EPOCH_EPS))) if k * step < e)
+    first, last = math.ceil(s / step - EPOCH_EPS), math.ceil(e / step - EPOCH_EPS)
+    return tuple(k for k in range(first, last) if k * step < e)
 
 
 _EDGE_KM: dict[bytes, float] = {}
@@ -143,6 +145,7 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     index: dict[tuple[int, ...], int] = {(): 0}
     routes: list[Route] = []
     pos = graph.positions
+    xy = graph.xy
     for path in candidate_paths(graph, agent, horizon):
         chain, start = [0], lc
         for j in range(1, len(path)):
@@ -152,8 +155,12 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
             if pre not in index:
                 index[pre] = len(nodes)
                 ep = _epochs_in(start, end, step)
-                f = (np.asarray(ep) * step - start) / max(end - start, 1e-12)
-                uav = p + f[:, None] * (q - p) if ep else np.zeros((0, 2))
+                uav = np.zeros((0, 2))
+                if ep:  # p + f (q - p) in Python floats: numpy's float64 ops, one array call
+                    (px, py), (qx, qy) = xy[path[j - 1]], xy[path[j]]
+                    den = max(end - start, 1e-12)
+                    fs = [(k * step - start) / den for k in ep]
+                    uav = np.array([(px + f * (qx - px), py + f * (qy - py)) for f in fs])
                 nodes.append(RouteNode(index[path[1:j]], pre, ep, start, end, uav))
             chain.append(index[pre])
             start = end

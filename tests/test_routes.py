@@ -1,0 +1,87 @@
+"""Route trees (paper 3.1 step 5) against the straightforward construction they replaced."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from searchopt.graph import Graph, dynamic_graph, hex_lattice
+from searchopt.routes import AgentState, along, candidate_paths, route_tree
+
+BASE = hex_lattice(30.0, 24.0, 3.0)
+
+
+def _plain_tree(graph: Graph, agent: AgentState, horizon: int, step: float):
+    """The first implementation: numpy neighbour lists, numpy epochs and positions per node."""
+    prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
+    paths, prevs = [(agent.committed[-1],)], [prev]
+    for _ in range(horizon):
+        nxt, nprev = [], []
+        for p, pv in zip(paths, prevs, strict=True):
+            nb = [int(u) for u in graph.neighbors(p[-1])]
+            for u in [u for u in nb if u != pv] or nb:
+                nxt.append((*p, u))
+                nprev.append(p[-1])
+        paths, prevs = nxt, nprev
+
+    def epochs(s: float, e: float) -> tuple[int, ...]:
+        first = int(np.ceil(s / step - 1e-9))
+        return tuple(k for k in range(first, int(np.ceil(e / step - 1e-9))) if k * step < e)
+
+    pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
+    lc = float(sum(np.linalg.norm(q - p) for p, q in zip(pts[:-1], pts[1:], strict=True)))
+    ep0 = epochs(0.0, lc)
+    nodes = [(-1, (), ep0, 0.0, lc, along(pts, np.asarray(ep0) * step))]
+    index: dict[tuple[int, ...], int] = {(): 0}
+    routes = []
+    for path in paths:
+        chain, start = [0], lc
+        for j in range(1, len(path)):
+            pre = path[1 : j + 1]
+            p, q = graph.positions[path[j - 1]], graph.positions[path[j]]
+            end = start + float(np.linalg.norm(q - p))
+            if pre not in index:
+                index[pre] = len(nodes)
+                ep = epochs(start, end)
+                f = (np.asarray(ep) * step - start) / max(end - start, 1e-12)
+                uav = p + f[:, None] * (q - p) if ep else np.zeros((0, 2))
+                nodes.append((index[path[1:j]], pre, ep, start, end, uav))
+            chain.append(index[pre])
+            start = end
+        ep_all = np.array([e for n in chain for e in nodes[n][2]], dtype=int)
+        uav_all = np.concatenate([nodes[n][5] for n in chain]).reshape(-1, 2)
+        routes.append((tuple(path), tuple(chain), ep_all, uav_all, start))
+    return paths, nodes, routes
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(0, 2**31 - 1),
+    st.integers(0, 4),
+    st.sampled_from([1.5, 0.7, 4.0, 10.0]),
+    st.booleans(),
+)
+def test_route_tree_is_the_plain_construction(seed: int, horizon: int, step: float, two: bool):
+    # bit for bit: every node's epochs, arc lengths and UAV positions, every route's arrays,
+    # on pruned lattices (dead ends, joins) with one or two committed waypoints
+    rng = np.random.default_rng(seed)
+    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
+    act = np.flatnonzero(g.active)
+    v = int(rng.choice(act))
+    nb = g.neighbors(v)
+    committed = (v, int(nb[0])) if two and nb.size else (v,)
+    prev = int(rng.choice(act)) if rng.random() < 0.5 else None
+    pos = tuple(float(c) for c in g.positions[v] + rng.normal(0, 1.0, 2))
+    agent = AgentState(pos, committed, prev)
+    tree = route_tree(g, agent, horizon, step)
+    paths, nodes, routes = _plain_tree(g, agent, horizon, step)
+    assert candidate_paths(g, agent, horizon) == paths
+    assert len(tree.nodes) == len(nodes) and len(tree.routes) == len(routes)
+    for n, (parent, pre, ep, s, e, uav) in zip(tree.nodes, nodes, strict=True):
+        assert (n.parent, n.prefix, n.epochs, n.start_km, n.end_km) == (parent, pre, ep, s, e)
+        assert n.uav.shape == uav.shape and (n.uav == uav).all()
+    for r, (path, chain, ep_all, uav_all, length) in zip(tree.routes, routes, strict=True):
+        assert (r.path, r.nodes, r.length_km) == (path, chain, length)
+        assert r.epochs.dtype == ep_all.dtype and (r.epochs == ep_all).all()
+        assert r.uav.shape == uav_all.shape and (r.uav == uav_all).all()
