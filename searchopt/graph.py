@@ -67,11 +67,11 @@ class Graph:
         return indptr, dst[order]
 
     @cached_property
-    def adjacency(self) -> list[list[int]]:
-        """Each vertex's sorted neighbours as a list of ints (for walks built in Python)."""
+    def adjacency(self) -> tuple[list[int], list[int]]:
+        """The CSR adjacency as Python lists (row starts, neighbours): vertex v's sorted
+        neighbours are ``nb[start[v] : start[v + 1]]`` (for walks built in Python)."""
         indptr, indices = self._csr
-        flat = indices.tolist()
-        return [flat[a:b] for a, b in zip(indptr[:-1].tolist(), indptr[1:].tolist(), strict=True)]
+        return indptr.tolist(), indices.tolist()
 
     @cached_property
     def xy(self) -> list[list[float]]:
@@ -462,7 +462,9 @@ def _surviving(base: Graph, alive: BoolArray) -> Graph:
         if extra.shape[0] != ncomp - 1:  # points dropped by Qhull (duplicates): use all pairs
             extra = _join_components(pts, labels, ncomp, _all_pairs(idx.size))
         sub = np.concatenate([sub, idx[extra]])
-    return Graph(base.positions, sub, alive, "dynamic")
+    g = Graph(base.positions, sub, alive, "dynamic")
+    g.__dict__["xy"] = base.xy  # a copy of the base's positions: the same list of them
+    return g
 
 
 def _all_pairs(n: int) -> IntArray:

@@ -148,6 +148,8 @@ class HorizonProblem:
     def weights(self) -> Array:
         """Element weights w_i (cells, then particles) conditioned on the fixed looks (eq 15)."""
         w = np.concatenate([self.cell_w, self.part_w])
+        if len(self.fixed_epoch) == 0:
+            return w  # w exp(0) = w bit for bit
         return w * np.exp(self.log_nondetect(self.fixed_looks))
 
     @property

@@ -103,12 +103,12 @@ def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
     paths: list[tuple[int, ...]] = [(agent.committed[-1],)]
     prevs: list[int | None] = [prev]
-    adj = graph.adjacency
+    start, adj = graph.adjacency
     for _ in range(horizon):
         nxt: list[tuple[int, ...]] = []
         nprev: list[int | None] = []
         for p, pv in zip(paths, prevs, strict=True):
-            nb = adj[p[-1]]
+            nb = adj[start[p[-1]] : start[p[-1] + 1]]
             fwd = [u for u in nb if u != pv] or nb
             for u in fwd:
                 nxt.append((*p, u))

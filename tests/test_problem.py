@@ -218,3 +218,23 @@ def test_from_dict_rejects_other_documents():
         HorizonProblem.from_dict({**d, "format": "x"})
     with pytest.raises(ValueError, match="version"):
         HorizonProblem.from_dict({**d, "version": 99})
+
+
+@pytest.mark.parametrize("n_fixed", [0, 3])
+def test_weights_are_the_prior_times_the_fixed_looks_misses(n_fixed):
+    # eq 15: w_i prod over fixed looks covering i of (1 - P_D); without fixed looks the prior
+    # itself (a new array), with them the product of each covering look's miss, by hand
+    pr = make_problem(4, n_particles=6, n_fixed=n_fixed)
+    assert len(pr.fixed_epoch) == n_fixed
+    prior = np.concatenate([pr.cell_w, pr.part_w])
+    miss = np.ones(len(prior))
+    centres = pr.grid.centres()
+    for k, q, p in zip(pr.fixed_epoch, pr.fixed_aim, pr.fixed_pd, strict=True):
+        pts = np.concatenate([centres, pr.part_pos[k]])
+        miss[np.hypot(*(pts - q).T) <= pr.sensor.r_fov + 1e-9] *= 1.0 - p
+    np.testing.assert_allclose(pr.weights, prior * miss, rtol=1e-12, atol=0)
+    if n_fixed == 0:
+        np.testing.assert_array_equal(pr.weights, prior)
+        assert not np.shares_memory(pr.weights, pr.cell_w)
+    else:
+        assert (miss < 1).any()
