@@ -6,9 +6,10 @@ integer T_g = S t_g and its cut rows are rounded *outwards* (coefficients of x u
 up), so the scaled model stays a relaxation. Objective coefficients are rounded to the nearest
 integer of S c_j; for every 0/1 solution v
 
-    c.v <= (round(S c).v + E) / S,   E = sum_j max(0, S c_j - round(S c_j)) <= n_terms / 2,
+    c.v <= (round(S c).v + E) / S,   E = sum_j max(0, S c_j - round(S c_j)) + n_T <= n_terms,
 
-so bound = (CP-SAT bound + E) / S is a proven upper bound. The status is "optimal" only when
+(n_T = the T_g in the objective: an integer T_g can sit up to 1 below S t_g), so bound =
+(CP-SAT bound + E) / S is a proven upper bound. The status is "optimal" only when
 that bound and the evaluated objective agree within the tolerance (README, "CP-SAT rounding").
 """
 
@@ -90,6 +91,7 @@ class CpsatBackend:
         self.add_rows(md.rows)
         self.err = 0.0
         self.events: list[Event] = []
+        self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
 
     def _strategy(self, hint: Array | None) -> str:
         """Decision order: the routes first (the LP is near-integral once they are fixed; README
@@ -140,7 +142,11 @@ class CpsatBackend:
     def set_objective(self, c: Array) -> None:
         sc = np.where(self.is_t, c, self.S * c)
         ic = np.rint(sc)
-        self.err = float(np.maximum(sc - ic, 0.0)[~self.is_t].sum())
+        # x, z, y, u: the rounding of S c_j; each integer T_g can sit up to 1 below S t_g (the
+        # largest integer under its outward-rounded rows), so it adds |coefficient| to E
+        self.err = float(np.maximum(sc - ic, 0.0)[~self.is_t].sum()) + float(
+            np.abs(ic[self.is_t]).sum()
+        )
         nz = np.flatnonzero(ic)
         self.m.clear_objective()
         obj = self.m.model_proto.objective
@@ -192,6 +198,15 @@ class CpsatBackend:
         )
         rec = _Recorder(self)
         st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
+        r = sol.response_proto
+        self.solves.append(
+            {
+                "wall_s": r.wall_time,
+                "dtime": r.deterministic_time,
+                "branches": r.num_branches,
+                "lp_iterations": r.num_lp_iterations,
+            }
+        )
         if st == cp_model.INFEASIBLE:
             return Master("infeasible", None, None, "the CP-SAT model is infeasible")
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):

@@ -1,0 +1,65 @@
+"""CP-SAT backend: the rounding bound's integrality term and the per-master solve record."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from searchopt.budget import Budget
+from searchopt.looks import build_looks
+from searchopt.models import bruteforce, common, cpsat
+from searchopt.problem import HorizonProblem
+
+INST = Path(__file__).resolve().parents[1] / "models" / "instances"
+
+
+def _chain(pr: HorizonProblem, budget: Budget) -> tuple[common.ModelData, cpsat.CpsatBackend]:
+    lt = build_looks(pr)
+    start = common.warm_start(pr, lt)
+    md = common.build_model(pr, lt)
+    return md, cpsat.CpsatBackend(md, budget, md.encode(start))
+
+
+def test_rounding_bound_counts_each_integer_group_value() -> None:
+    """Varying P_D: E holds one unit per T_g (coefficient 1) beside the rounding of the others,
+    and the bound it gives still covers the brute-force optimum."""
+    pr = HorizonProblem.load(INST / "tiny-1a-h3-falloff-reward.json")
+    md, be = _chain(pr, Budget(time_limit=30))
+    n_t = int(np.sum(md.kind == common.T))
+    assert n_t > 0
+    c = md.c_reward
+    be.set_objective(c)
+    sc = be.S * c[md.kind != common.T]
+    assert be.err == pytest.approx(np.maximum(sc - np.rint(sc), 0.0).sum() + n_t)
+    res = cpsat.solve(pr, Budget(time_limit=30))
+    assert res.info["rounding_error_bound"] >= n_t / res.info["scale"]
+    opt = bruteforce.solve(pr).objective
+    assert res.status == "optimal" and math.isclose(res.objective, opt, rel_tol=1e-6)
+    assert res.bound is not None and res.bound >= opt
+
+
+@pytest.mark.parametrize("name", ["tiny-1a-h3-falloff-reward", "small-1a-h2-rate"])
+def test_one_solve_record_per_master(name: str) -> None:
+    """backend.solves (bench_cpsat_split.py) has one entry per loop iteration, each inside the
+    loop's time, with CP-SAT's own counters."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    budget = Budget(time_limit=30)
+    md, be = _chain(pr, budget)
+    res = common.optimise(md, be, budget, "cpsat", 0.0)
+    assert res.status == "optimal"
+    assert len(be.solves) == res.info["iterations"] >= 1
+    assert sum(s["wall_s"] for s in be.solves) <= res.solve_s
+    assert all(s["branches"] >= 0 and s["dtime"] >= 0 for s in be.solves)
+
+
+def test_integer_rows_only_without_t() -> None:
+    """Constant P_D: no T variables, so E is the coefficient rounding alone (no unit added)."""
+    pr = HorizonProblem.load(INST / "tiny-2a-h1-rate.json")
+    md, be = _chain(pr, Budget(time_limit=30))
+    assert not np.any(md.kind == common.T)
+    be.set_objective(md.c_reward)
+    sc = be.S * md.c_reward
+    assert be.err == pytest.approx(np.maximum(sc - np.rint(sc), 0.0).sum())
