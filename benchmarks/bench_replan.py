@@ -27,9 +27,9 @@ from pathlib import Path
 import numpy as np
 
 from searchopt.config import load_scenario
-from searchopt.graph import _LAST as graph_memo
 from searchopt.looks import build_looks
 from searchopt.planners.gbmps import plan_gbmps
+from searchopt.pruning import _LAST as graph_memo
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator, simulate
 from searchopt.world import snapshot

@@ -24,9 +24,10 @@ import numpy as np
 
 from .belief import Belief
 from .config import Scenario
-from .graph import Graph, dynamic_graph, hex_lattice, pruning_mass, square_lattice
+from .graph import Graph, hex_lattice, square_lattice
 from .plan import AgentPlan
 from .problem import AgentState, HorizonProblem, SensorModel, build_trees, required_epochs
+from .pruning import dynamic_graph, pruning_mass
 
 Array = np.ndarray
 GraphKind = Literal["dynamic", "static"]

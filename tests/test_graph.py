@@ -12,15 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from searchopt.graph import (
-    Graph,
-    coverage_radius,
-    dynamic_graph,
-    hex_lattice,
-    pruning_mass,
-    square_lattice,
-    vertex_mass,
-)
+from searchopt.graph import Graph, coverage_radius, hex_lattice, square_lattice
+from searchopt.pruning import dynamic_graph, pruning_mass, vertex_mass
 
 R_FOR = 3.0
 A = 2 * R_FOR / math.sqrt(3)  # hex edge length, 2 sqrt(3) = 3.4641 km
@@ -436,7 +429,7 @@ def test_vertex_bins_pairs_are_the_kd_tree_pairs(seed: int, r: float) -> None:
     # the bin table's pairs against scipy's kd-tree join, points outside the vertices' reach too
     from scipy.spatial import cKDTree
 
-    from searchopt.graph import _VertexBins
+    from searchopt.pruning import _VertexBins
 
     rng = np.random.default_rng(seed)
     g = hex_lattice(30.0, 20.0, R_FOR)
@@ -549,7 +542,7 @@ def test_components_are_scipys(seed: int, n: int, density: float) -> None:
 
 
 def test_prim_tree_and_uniqueness_by_hand() -> None:
-    from searchopt.graph import _prim
+    from searchopt.pruning import _prim
 
     # square 0-1-2-3 with a diagonal: sides 1, 2, 3, 4 and diagonal 2.5 -> tree 1, 2, 3
     a, b = np.array([0, 1, 2, 3, 0]), np.array([1, 2, 3, 0, 2])

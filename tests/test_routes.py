@@ -6,7 +6,8 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from searchopt.graph import Graph, dynamic_graph, hex_lattice
+from searchopt.graph import Graph, hex_lattice
+from searchopt.pruning import dynamic_graph
 from searchopt.routes import AgentState, along, candidate_paths, route_tree
 
 BASE = hex_lattice(30.0, 24.0, 3.0)
