@@ -32,10 +32,6 @@ Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 
 
-def _int_list(a: Array) -> str:
-    return ",".join(map(str, a.tolist()))
-
-
 def _option(p: Any, k: str, v: Any) -> None:
     """One of ``Budget.options`` set on the CP-SAT parameters ``p``; bad names and values are
     refused with the option's name (CP-SAT's own errors do not name it)."""
@@ -73,9 +69,11 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
 class CpsatBackend:
     """A :class:`~searchopt.models.common.Backend` over CP-SAT.
 
-    The model is written as CP-SAT proto text in one parse (a Python call per variable and row
-    cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md).
-    Variable j of :class:`~searchopt.models.common.ModelData` is proto variable j.
+    The model is written straight into the proto, not through CpModel's expression API (which
+    cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md):
+    the variables and the decision strategy as compact proto text in one parse, the rows into
+    the repeated fields. Variable j of :class:`~searchopt.models.common.ModelData` is proto
+    variable j.
     """
 
     def __init__(self, md: ModelData, budget: Budget, hint: Array | None = None) -> None:
@@ -85,9 +83,10 @@ class CpsatBackend:
         self.S = SCALE / (big if big > 0 else 1.0)
         self.is_t = md.kind == T
         ub = np.where(self.is_t, np.ceil(self.S * md.ub), md.ub).astype(np.int64)
-        text = [f"variables {{ domain: [0, {u}] }}" for u in ub.tolist()]
+        # compact text (no blanks): CP-SAT's text parser takes half the time on it
+        text = [f"variables{{domain:[0,{u}]}}" for u in ub.tolist()]
         text.append(self._strategy(hint))
-        self.m.model_proto.merge_text_format("\n".join(text))
+        self.m.model_proto.merge_text_format("".join(text))
         self.add_rows(md.rows)
         self.err = 0.0
         self.events: list[Event] = []
@@ -105,12 +104,10 @@ class CpsatBackend:
         gain = md.lt.gains(md.lt.w, 0, md.lt.n_cands)
         hx = np.zeros(len(gain)) if hint is None else hint[: md.lt.n_cands]
         xs = np.lexsort((-gain, -hx))
-        exprs = " ".join(
-            f"exprs {{ vars: {j} coeffs: 1 }}" for j in np.concatenate([order, xs]).tolist()
-        )
+        exprs = "".join(f"exprs{{vars:{j} coeffs:1}}" for j in np.concatenate([order, xs]).tolist())
         return (
-            "search_strategy { variable_selection_strategy: CHOOSE_FIRST "
-            f"domain_reduction_strategy: SELECT_MAX_VALUE {exprs} }}"
+            "search_strategy{variable_selection_strategy:CHOOSE_FIRST "
+            f"domain_reduction_strategy:SELECT_MAX_VALUE {exprs}}}"
         )
 
     def unscale(self, b: float) -> float:
@@ -124,20 +121,31 @@ class CpsatBackend:
         return v
 
     def add_rows(self, rows: list[Row]) -> None:
-        kind, text = self.md.kind, []
-        for idx, coef, lo, hi in rows:
-            if kind[idx[0]] == T:  # t - sum a x <= b  ->  T - sum ceil(S a) x <= ceil(S b)
-                ic = np.concatenate([[1], np.floor(self.S * coef[1:])]).astype(np.int64)
-                lo_i, hi_i = cp_model.INT_MIN, int(math.ceil(self.S * hi))
+        """Rows written into the proto's repeated fields: indices and (integer) coefficients of
+        all rows become Python ints in one pass (per-row numpy calls and the text parser cost
+        2.5x more on paper-2a-h3-rate); the rows of a T variable are scaled and rounded outwards
+        (module docstring)."""
+        if not rows:
+            return
+        kind, cons = self.md.kind, self.m.model_proto.constraints
+        ptr = np.concatenate([[0], np.cumsum([len(r[0]) for r in rows])]).tolist()
+        is_t = (kind[np.array([r[0][0] for r in rows])] == T).tolist()
+        var = np.concatenate([r[0] for r in rows]).tolist()
+        coef = np.rint(np.concatenate([r[1] for r in rows])).astype(np.int64).tolist()
+        for i, (_, c, lo, hi) in enumerate(rows):
+            lin = cons.add().linear
+            lin.vars.extend(var[ptr[i] : ptr[i + 1]])
+            if is_t[i]:  # t - sum a x <= b  ->  T - sum ceil(S a) x <= ceil(S b)
+                lin.coeffs.extend([1, *np.floor(self.S * c[1:]).astype(np.int64).tolist()])
+                lin.domain.extend((cp_model.INT_MIN, int(math.ceil(self.S * hi))))
             else:
-                ic = np.rint(coef).astype(np.int64)
-                lo_i = cp_model.INT_MIN if math.isinf(lo) else int(lo)
-                hi_i = cp_model.INT_MAX if math.isinf(hi) else int(hi)
-            text.append(
-                f"constraints {{ linear {{ vars: [{_int_list(idx)}] coeffs: [{_int_list(ic)}] "
-                f"domain: [{lo_i}, {hi_i}] }} }}"
-            )
-        self.m.model_proto.merge_text_format("\n".join(text))
+                lin.coeffs.extend(coef[ptr[i] : ptr[i + 1]])
+                lin.domain.extend(
+                    (
+                        cp_model.INT_MIN if math.isinf(lo) else int(lo),
+                        cp_model.INT_MAX if math.isinf(hi) else int(hi),
+                    )
+                )
 
     def set_objective(self, c: Array) -> None:
         sc = np.where(self.is_t, c, self.S * c)
