@@ -302,7 +302,9 @@ def _join(
         rows, unique = _prim(ncomp, la[best], lb[best], wt + 1.0, margin)  # scipy's weights
         if unique and only_unique:
             tied = length <= wt[np.searchsorted(key[best], key)] + margin
-            tied &= np.isin(key, key[best[rows]])
+            in_tree = np.zeros(ncomp * ncomp, bool)
+            in_tree[key[best[rows]]] = True
+            tied &= in_tree[key]
             unique = _gabriel(pts, cand[tied], margin)
         if unique:  # then any algorithm finds this tree, whatever its tie order
             return np.asarray(cand[best[rows]], dtype=np.int64)

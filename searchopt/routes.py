@@ -91,7 +91,10 @@ class RouteTree:
     @property
     def n_epochs(self) -> int:
         """Epochs 0..n-1 that some route of this tree reaches."""
-        return max((int(r.epochs.max()) + 1 for r in self.routes if len(r.epochs)), default=0)
+        if not self.routes:
+            return 0
+        # every node lies on some route (the root on all): the nodes' epochs are the routes'
+        return max((n.epochs[-1] + 1 for n in self.nodes if n.epochs), default=0)
 
 
 def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple[int, ...]]:

@@ -86,3 +86,19 @@ def test_route_tree_is_the_plain_construction(seed: int, horizon: int, step: flo
         assert (r.path, r.nodes, r.length_km) == (path, chain, length)
         assert r.epochs.dtype == ep_all.dtype and (r.epochs == ep_all).all()
         assert r.uav.shape == uav_all.shape and (r.uav == uav_all).all()
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(0, 4), st.sampled_from([0.3, 1.5, 40.0]))
+def test_tree_epochs_are_its_routes(seed: int, horizon: int, step: float) -> None:
+    # n_epochs from the nodes is the routes' largest epoch + 1 (0 without epochs or routes)
+    rng = np.random.default_rng(seed)
+    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
+    v = int(rng.choice(np.flatnonzero(g.active)))
+    tree = route_tree(g, AgentState(tuple(g.positions[v]), (v,)), horizon, step)
+    want = max((int(r.epochs.max()) + 1 for r in tree.routes if len(r.epochs)), default=0)
+    assert tree.n_epochs == want
+    isolated = Graph(
+        BASE.positions, np.zeros((0, 2), int), np.eye(1, len(BASE.positions), v)[0] > 0, "x"
+    )
+    assert route_tree(isolated, AgentState(tuple(g.positions[v]), (v,)), 2, step).n_epochs == 0
