@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from searchopt.evaluate import evaluate
-from searchopt.models import bruteforce, cpsat, milp, sequential
+from searchopt.models import bruteforce, cpsat, milp, routebb, sequential
 from searchopt.models.common import build_model
 from searchopt.planners.gbmps import solve_gbmps
 from searchopt.registry import Budget
@@ -98,3 +98,19 @@ def test_single_agent_with_fixed_looks() -> None:
     for mod in (milp, cpsat):
         r = mod.solve(pr, Budget())
         assert close(r.objective, best.objective)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_route_branching_exact_when_heuristic_mips_stop_early(
+    seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """With (almost) no time for the heuristic route-fixed MIPs every one of them stops at its
+    limit; route branching must solve such a leaf again when it reaches it (before: the leaf
+    was dropped and 5 of 56 instances ended "optimal" below brute force's optimum)."""
+    monkeypatch.setattr(routebb, "HEURISTIC_SHARE", 1e-9)
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    res = milp.solve(pr, Budget(time_limit=60))
+    assert res.status == "optimal"
+    assert close(res.objective, best.objective)
+    assert res.bound is not None and res.bound >= best.objective - REL * abs(best.objective)

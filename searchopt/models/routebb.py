@@ -170,7 +170,9 @@ class RouteBranching:
         if start is not None and self._feasible(start):
             inc, best = float(self.c @ start), start.copy()
         closed = -math.inf  # largest bound of a node pruned within the tolerance
-        seen: set[tuple[int, ...]] = set()  # route combinations already solved as MIPs
+        # route combinations already solved as MIPs -> their proven bound (a heuristic MIP may
+        # have stopped at its share of the time: the leaf is solved again if it stays open)
+        seen: dict[tuple[int, ...], float] = {}
         n_ag = md.problem.n_agents
         heap: list[tuple[float, int, int, tuple[int, ...]]] = [(-math.inf, 0, 0, (-1,) * n_ag)]
         count, timed_out = 0, False
@@ -233,19 +235,19 @@ class RouteBranching:
             routes_int = all(np.max(z[la == a]) >= 1 - INT_TOL for a in free)
             if routes_int:
                 combo = tuple(int(np.argmax(np.where(la == a, z, -1.0))) for a in range(n_ag))
-                if combo not in seen:
-                    seen.add(combo)
+                old = seen.get(combo)
+                if old is None or (not free and not old <= inc + tol(min(old, b))):
                     # a heuristic MIP (free agents remain) gets a fifth of the time left
                     now = time.perf_counter()
                     stop = deadline if not free else now + HEURISTIC_SHARE * (deadline - now)
                     val, bnd, vals = self._mip(combo, stop, rel_gap, abs_gap)
+                    seen[combo] = bnd if old is None else min(old, bnd)
                     if vals is not None and val > inc:
                         inc, best = val, vals
-                    if not free:  # the node is the route-fixed MIP itself
-                        closed = max(closed, bnd)
-                        timed_out = timed_out or bnd > inc + tol(bnd)
-                        continue
-                if not free:
+                if not free:  # the node is the route-fixed MIP itself
+                    bnd = min(seen[combo], b)
+                    closed = max(closed, bnd)
+                    timed_out = timed_out or bnd > inc + tol(bnd)
                     continue
             # branch on the free agent whose route is the most fractional
             a = min(free, key=lambda a: (float(np.max(z[la == a])), a))
