@@ -2,12 +2,14 @@
 model and CP-SAT, wall times (median of ``--repeat``) on the library instances.
 
     python benchmarks/bench_exact.py [--repeat 1] [--time-limit 60] [--only NAME ..]
-                                     [--backends milp milp-seq milp-pyomo cpsat]
+                                     [--backends milp milp-seq milp-noflow
+                                     milp-pyomo cpsat]
 
 The instances are the saved library files ``models/instances/*.json`` (the problems whose optima
 ``optima.csv`` certifies). ``milp-pyomo`` is the model as one MIP through Pyomo's APPSI HiGHS
 (the solve path before route branching, kept for any Pyomo solver); ``milp-seq`` is route
-branching with the sequence bound (searchopt/models/seqbound.py). Writes
+branching with the sequence bound (searchopt/models/seqbound.py); ``milp-noflow`` is route
+branching with the compact route-fixed MIPs (before searchopt/models/seqflow.py). Writes
 ``benchmarks/results/exact.json`` with the machine and its load average: on a shared machine the
 times are inflated, compare the backends within one run.
 """
@@ -33,9 +35,12 @@ INST = ROOT / "models" / "instances"
 BACKENDS: dict[str, Any] = {
     "milp": milp.solve,
     "milp-seq": lambda pr, b: milp.solve(pr, b, sequence_bound=True),
+    "milp-noflow": lambda pr, b: milp.solve(pr, b, leaf_flow=False),
     "milp-pyomo": milp.solve_with,
     "cpsat": cpsat.solve,
 }
+# route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs
+COUNTS = ("nodes", "lps", "mips", "flow_lps", "flow_pruned")
 
 
 def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) -> dict[str, Any]:
@@ -55,11 +60,14 @@ def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) 
             "solve_s": statistics.median(r.solve_s for r in runs),
             "wall_s": statistics.median(r.wall_s for r in runs),
             "cpu_s": statistics.median(cpu),
+            "counts": {k: runs[-1].info[k] for k in COUNTS if k in runs[-1].info},
         }
     if "milp" in row and "cpsat" in row:
         row["cpsat_over_milp"] = row["cpsat"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     if "milp" in row and "milp-seq" in row:
         row["seq_over_milp"] = row["milp-seq"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
+    if "milp" in row and "milp-noflow" in row:
+        row["noflow_over_milp"] = row["milp-noflow"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     if "milp" in row and "milp-pyomo" in row:
         row["pyomo_over_milp"] = row["milp-pyomo"]["wall_s"] / max(row["milp"]["wall_s"], 1e-9)
     return row

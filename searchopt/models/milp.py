@@ -262,14 +262,17 @@ def solve(
     budget: Budget,
     name: str = "milp",
     sequence_bound: bool = False,
+    leaf_flow: bool = True,
 ) -> SolveResult:
     """Registry entry: the joint MILP, solved by HiGHS with branching on the agents' routes
     (:mod:`searchopt.models.routebb`; README "Route branching"); ``sequence_bound`` tightens
     the node bounds by the column bound of :mod:`searchopt.models.seqbound` (README "Sequence
-    bound"; slew and constant P_D only, off by default: slower on the library).
+    bound"; slew and constant P_D only, off by default: slower on the library);
+    ``leaf_flow`` solves the route-fixed problems under slew by the sequence flow of
+    :mod:`searchopt.models.seqflow` (README "Sequence flow"; on by default).
     :func:`solve_with` runs the same model as one Pyomo MIP with any solver."""
     res, backend = solve_exact(
-        problem, budget, name, lambda md, _: RouteBranching(md, budget, sequence_bound)
+        problem, budget, name, lambda md, _: RouteBranching(md, budget, sequence_bound, leaf_flow)
     )
     stats = dict(backend.stats)
     if backend.seq is not None:

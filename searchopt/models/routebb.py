@@ -29,6 +29,7 @@ from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Event, Master, ModelData, Row, X, Z
 from .seqbound import SequenceBound, applies
+from .seqflow import LeafFlow
 
 Array = np.ndarray
 INF = highspy.kHighsInf
@@ -36,6 +37,9 @@ FEAS_TOL = 1e-9  # the OA rows need it (milp.FEAS_TOL)
 INT_TOL = 1e-6
 HEURISTIC_SHARE = 0.2
 SEQ_MIP_S = 5.0
+# the compact route-fixed MIP runs first for this long (s): small ones close in it (0.1 s on
+# small-2a-h2-slew-rate, where the flow takes 0.9 s), larger ones go to the sequence flow
+COMPACT_FIRST_S = 0.5
 
 
 def _matrix(rows: list[Row], n: int) -> tuple[sp.csr_matrix, Array, Array]:
@@ -118,7 +122,13 @@ def _limit(h: highspy.Highs, deadline: float, mip: bool = False) -> None:
 class RouteBranching:
     """A :class:`~searchopt.models.common.Backend`: best-first branching on agents' routes."""
 
-    def __init__(self, md: ModelData, budget: Budget, sequence_bound: bool = False) -> None:
+    def __init__(
+        self,
+        md: ModelData,
+        budget: Budget,
+        sequence_bound: bool = False,
+        leaf_flow: bool = True,
+    ) -> None:
         self.md, self.budget = md, budget
         self.lp = _highs(md, False, budget)  # first: it sends HiGHS's banner to /dev/null
         if budget.options:  # they go to the route-fixed MIPs: checked now, not there
@@ -129,12 +139,15 @@ class RouteBranching:
         # opt-in: tighter node bounds under slew, but slower on the library (exact-tried.md)
         self.seq = SequenceBound(md) if sequence_bound and applies(md) else None
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
+        # route-fixed problems under slew by the sequence flow (seqflow.py; README "Sequence
+        # flow"): its LP prunes most leaves, its MIP closes at the root
+        self.flow = leaf_flow and applies(md)
         self.c = np.zeros(md.n)
         self.a, self.lo, self.hi = _matrix(md.rows, md.n)
         self.leaves = md.y0 - md.z0
         self.zub = md.ub[md.z0 : md.y0].astype(float)
         self.intk = np.isin(md.kind, (X, Z))
-        self.stats = {"nodes": 0, "lps": 0, "mips": 0}
+        self.stats = {"nodes": 0, "lps": 0, "mips": 0, "flow_lps": 0, "flow_pruned": 0}
         self.events: list[Event] = []
 
     # ---- Backend ---------------------------------------------------------------------------
@@ -240,7 +253,7 @@ class RouteBranching:
                     # a heuristic MIP (free agents remain) gets a fifth of the time left
                     now = time.perf_counter()
                     stop = deadline if not free else now + HEURISTIC_SHARE * (deadline - now)
-                    val, bnd, vals = self._mip(combo, stop, rel_gap, abs_gap)
+                    val, bnd, vals = self._leaf(combo, stop, inc, rel_gap, abs_gap)
                     seen[combo] = bnd if old is None else min(old, bnd)
                     if vals is not None and val > inc:
                         inc, best = val, vals
@@ -343,6 +356,84 @@ class RouteBranching:
             vals = self._round(np.asarray(self.mip.getSolution().col_value, float))
         val = float(info.objective_function_value) if vals is not None else -math.inf
         bnd = float(info.mip_dual_bound)
+        if not math.isfinite(bnd):
+            bnd = math.inf
+        return val, bnd, vals
+
+    def _leaf(
+        self, combo: tuple[int, ...], deadline: float, inc: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of a route-fixed problem: the compact MIP, and under slew,
+        if it does not close within COMPACT_FIRST_S, the sequence flow (:meth:`_flow`)."""
+        stop = min(deadline, time.perf_counter() + COMPACT_FIRST_S) if self.flow else deadline
+        val, bnd, vals = self._mip(combo, stop, rel_gap, abs_gap)
+        top = max(inc, val)
+        # (an infinite bound, a MIP stopped before its root, is never within the tolerance)
+        if not self.flow or (
+            math.isfinite(bnd) and bnd <= top + gap_tolerance(bnd, rel_gap, abs_gap)
+        ):
+            return val, bnd, vals
+        if time.perf_counter() >= deadline or interrupt.requested():
+            return val, bnd, vals
+        val2, bnd2, vals2 = self._flow(combo, deadline, top, rel_gap, abs_gap)
+        if vals2 is not None and val2 > val:
+            val, vals = val2, vals2
+        return val, min(bnd, bnd2), vals
+
+    def _flow(
+        self, combo: tuple[int, ...], deadline: float, inc: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of the route-fixed problem of one route per agent by the
+        sequence flow: its LP first (interior point: dual simplex degenerates on the flow), and
+        only if that bound does not prune against the incumbent ``inc``, its MIP."""
+        lf = LeafFlow(self.md, combo)
+        cost, const = lf.cost(self.c)
+        h = _new_highs()
+        h.setOptionValue("output_flag", False)
+        h.setOptionValue("random_seed", self.budget.seed)
+        h.setOptionValue("threads", 1)
+        h.setOptionValue("primal_feasibility_tolerance", FEAS_TOL)
+        h.setOptionValue("mip_feasibility_tolerance", FEAS_TOL)
+        h.setOptionValue("solver", "ipm")
+        a, lo, hi = _matrix(lf.rows, lf.n)
+        a = a.tocsc()
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = lf.n, a.shape[0]
+        lp.col_cost_, lp.sense_ = cost, highspy.ObjSense.kMaximize
+        lp.col_lower_, lp.col_upper_ = np.zeros(lf.n), np.ones(lf.n)
+        lp.row_lower_, lp.row_upper_ = lo, hi
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_, lp.a_matrix_.index_, lp.a_matrix_.value_ = a.indptr, a.indices, a.data
+        h.passModel(lp)
+        _limit(h, deadline)
+        _run(h)
+        self.stats["flow_lps"] += 1
+        if h.getModelStatus() == highspy.HighsModelStatus.kOptimal:
+            b = float(h.getInfo().objective_function_value) + const
+            if b <= inc + gap_tolerance(b, rel_gap, abs_gap):
+                self.stats["flow_pruned"] += 1
+                return -math.inf, b, None
+        if time.perf_counter() >= deadline or interrupt.requested():
+            return -math.inf, math.inf, None
+        h.setOptionValue("solver", "choose")
+        h.setOptionValue("mip_lp_solver", "ipm")
+        for name, val in self.budget.options.items():
+            _option(h, name, val)
+        integral = (np.arange(lf.n) < lf.nx).astype(np.uint8)  # kInteger = 1 for x only
+        h.changeColsIntegrality(lf.n, np.arange(lf.n, dtype=np.int32), integral)
+        h.setOptionValue("mip_rel_gap", rel_gap)
+        h.setOptionValue("mip_abs_gap", abs_gap)
+        _limit(h, deadline, mip=True)
+        _run(h)
+        self.stats["mips"] += 1
+        info = h.getInfo()
+        vals = None
+        if info.primal_solution_status == 2:  # feasible point
+            vals = lf.values(np.asarray(h.getSolution().col_value, float)[: lf.nx])
+            if not self._feasible(vals):
+                vals = None
+        val = float(self.c @ vals) if vals is not None else -math.inf
+        bnd = float(info.mip_dual_bound) + const
         if not math.isfinite(bnd):
             bnd = math.inf
         return val, bnd, vals

@@ -1,0 +1,106 @@
+"""The sequence flow (searchopt/models/seqflow.py) against brute force on tiny slew instances.
+
+At every leaf (one route per agent) the flow LP bounds the leaf's best master value c.v from
+above, and the flow MIP reaches it with a plan whose joint-model values score that value; the
+leaf optima come from :func:`test_models_seqbound.leaf_optima` (enumeration, eq 12). Route
+branching with the flow at its leaves (the default) ends at brute force's optimum.
+"""
+
+from __future__ import annotations
+
+import math
+
+import highspy
+import numpy as np
+import pytest
+
+from searchopt.budget import Budget
+from searchopt.evaluate import evaluate
+from searchopt.models import bruteforce, milp, routebb
+from searchopt.models.common import build_model
+from searchopt.models.seqflow import LeafFlow, _far_pairs
+
+from .test_models_exact import tiny
+from .test_models_seqbound import SLEW, leaf_optima
+
+
+def _solve(lf: LeafFlow, c: np.ndarray, integer: bool) -> tuple[float, np.ndarray]:
+    """(value incl. the route constant, local values) of the flow LP or MIP, by HiGHS."""
+    cost, const = lf.cost(c)
+    a, lo, hi = routebb._matrix(lf.rows, lf.n)
+    h = routebb._new_highs()
+    h.setOptionValue("output_flag", False)
+    h.setOptionValue("mip_rel_gap", 1e-9)
+    h.setOptionValue("mip_abs_gap", 1e-14)
+    h.setOptionValue("primal_feasibility_tolerance", 1e-9)
+    n = lf.n
+    h.addVars(n, np.zeros(n), np.ones(n))
+    h.changeColsCost(n, np.arange(n, dtype=np.int32), cost)
+    h.addRows(a.shape[0], lo, hi, a.nnz, a.indptr[:-1], a.indices, a.data)
+    h.changeObjectiveSense(highspy.ObjSense.kMaximize)
+    if integer:
+        integral = (np.arange(n) < lf.nx).astype(np.uint8)
+        h.changeColsIntegrality(n, np.arange(n, dtype=np.int32), integral)
+    h.run()
+    assert h.getModelStatus() == highspy.HighsModelStatus.kOptimal
+    return h.getInfo().objective_function_value + const, np.asarray(h.getSolution().col_value)
+
+
+@pytest.mark.parametrize("seed", SLEW)
+def test_flow_bounds_and_solves_every_leaf(seed: int) -> None:
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    assert best.objective is not None
+    md = build_model(pr)
+    lam = best.objective if md.rate else 0.0
+    c = md.c_reward - lam * md.c_time
+    rb = routebb.RouteBranching(md, Budget())
+    for routes, val in leaf_optima(pr, md.lt, lam).items():
+        combo = tuple(
+            int(np.flatnonzero((md.leaf_agent == a) & (md.leaf_route == r))[0])
+            for a, r in enumerate(routes)
+        )
+        lf = LeafFlow(md, combo)
+        lp, _ = _solve(lf, c, False)
+        assert lp >= val - 1e-9 * max(1.0, abs(val))
+        mip, x = _solve(lf, c, True)
+        assert mip == pytest.approx(val, rel=1e-7, abs=1e-12)
+        v = lf.values(x[: lf.nx])
+        assert rb._feasible(v)  # every row of the joint model, J7 included
+        assert float(c @ v) == pytest.approx(val, rel=1e-7, abs=1e-12)
+        plan = md.decode(v)
+        t = sum(pr.routes(a)[r].length_km / pr.speed for a, r in enumerate(routes))
+        ev = evaluate(pr, plan).objective
+        score = ev * t - lam * t if md.rate else ev
+        assert score == pytest.approx(val, rel=1e-7, abs=1e-12)
+
+
+def test_long_gap_slew_rows_are_exercised() -> None:
+    """Some tiny leaf has a pair more than one period apart that the slew forbids (the J7 rows
+    the flow keeps), so the tests above check them."""
+    n = 0
+    for seed in SLEW:
+        md = build_model(tiny(seed))
+        n += sum(len(_far_pairs(md, lf)) for lf in range(md.y0 - md.z0) if md.ub[md.z0 + lf] > 0)
+    assert n > 0
+
+
+@pytest.mark.parametrize("seed", SLEW)
+def test_route_branching_with_the_flow_is_exact(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(routebb, "COMPACT_FIRST_S", 0.0)  # every leaf MIP goes to the flow
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    res = milp.solve(pr, Budget(time_limit=60))
+    assert res.status == "optimal"
+    assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
+    off = milp.solve(pr, Budget(time_limit=60), leaf_flow=False)
+    assert off.objective == pytest.approx(res.objective, rel=1e-6, abs=1e-12)
+    assert math.isfinite(res.bound or math.nan)
+
+
+def test_route_branching_reaches_the_flow(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The flow is used on these instances (some leaf of route branching has a fractional LP)
+    once the compact MIP gets no time of its own."""
+    monkeypatch.setattr(routebb, "COMPACT_FIRST_S", 0.0)
+    used = [milp.solve(tiny(s), Budget(time_limit=60)).info["flow_lps"] for s in SLEW]
+    assert sum(int(u) for u in used) > 0  # type: ignore[call-overload]
