@@ -174,11 +174,17 @@ def _pieces(ends: Array, r: float) -> tuple[Array, Array, Array, Array, Array]:
 
 def _near_pieces(pi: Array, pts: Array, sa: Array, sb: Array, r: float) -> Array:
     """Whether each point pts[i] lies within r of piece pi[i] (exact point-to-piece distance)."""
-    dp = sb - sa
-    dd = np.maximum((dp * dp).sum(1), 1e-18)
-    d = dp[pi]
-    t = np.clip(((pts - sa[pi]) * d).sum(1) / dd[pi], 0.0, 1.0)
-    out: Array = within(((pts - sa[pi] - t[:, None] * d) ** 2).sum(1), r)
+    # on x and y columns apart: the same products and two-term sums as on (n, 2) rows, without
+    # numpy's slow axis-1 reductions over pairs of doubles (4x faster, same booleans)
+    ax, ay = sa[:, 0], sa[:, 1]
+    dx, dy = sb[:, 0] - ax, sb[:, 1] - ay
+    dd = np.maximum(dx * dx + dy * dy, 1e-18)
+    ex, ey = pts[:, 0] - ax[pi], pts[:, 1] - ay[pi]
+    gx, gy = dx[pi], dy[pi]
+    t = np.clip((ex * gx + ey * gy) / dd[pi], 0.0, 1.0)
+    ex -= t * gx
+    ey -= t * gy
+    out: Array = within(ex * ex + ey * ey, r)
     return out
 
 
@@ -355,10 +361,18 @@ def _particle_pairs(
         n = ptr[of + 1] - ptr[of]
         i = np.repeat(np.arange(len(points)), n)
         j = qj[order[_ranges(ptr[of], n)]]
-    at = pr.part_pos[epochs[i], live[j]]
-    dx, dy = at[:, 0] - points[:, 0][i], at[:, 1] - points[:, 1][i]
+    px, py = _cached(pr, "part-xy", lambda: _columns(pr.part_pos))
+    at = epochs[i] * pr.part_pos.shape[1] + live[j]  # flat (epoch, particle) index
+    dx, dy = px[at] - points[:, 0][i], py[at] - points[:, 1][i]
     keep = within(dx * dx + dy * dy, radius)
     return i[keep], pr.n_cells + live[j[keep]]
+
+
+def _columns(pos: Array) -> tuple[Array, Array]:
+    """x and y of (..., 2) positions as two flat contiguous arrays (1-D gathers are faster
+    than gathers of (n, 2) rows from a 3-D array)."""
+    flat = pos.reshape(-1, 2)
+    return np.ascontiguousarray(flat[:, 0]), np.ascontiguousarray(flat[:, 1])
 
 
 @lru_cache(maxsize=8)
@@ -417,6 +431,13 @@ def _all_slots(pr: HorizonProblem) -> tuple[Array, Array, Array, Array, Array]:
     )
 
 
+def _slot_for_cells(pr: HorizonProblem, uav: Array) -> tuple[Array, Array]:
+    """CSR (ptr, cells) of the cell centres inside the FOR of every slot's UAV position
+    (:meth:`GridSpec.cells_within`'s pairs, which come slot by slot)."""
+    si, ci = pr.grid.cells_within(uav, pr.sensor.r_for)
+    return np.concatenate([[0], np.cumsum(np.bincount(si, minlength=len(uav)))]), ci
+
+
 def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None) -> LookTable:
     """Enumerate slots and candidate tasks, and compute their coverage.
 
@@ -447,7 +468,14 @@ def build_looks(pr: HorizonProblem, only: dict[int, Sequence[int]] | None = None
         g += k
     s = pr.sensor
     # candidate aims: cell centres inside the FOR, and cloud centres inside the FOR
-    si, ci = pr.grid.cells_within(slot_uav, s.r_for)
+    for_ptr, for_ci = _cached(pr, "slot-for", lambda: _slot_for_cells(pr, all_u))
+    if only is None:
+        si = np.repeat(np.arange(len(all_u)), np.diff(for_ptr))
+        ci = for_ci
+    else:  # the kept slots' runs of the table of every slot: the same cells in the same order
+        kept = np.flatnonzero(take)
+        n_for = for_ptr[kept + 1] - for_ptr[kept]
+        si, ci = np.repeat(np.arange(len(kept)), n_for), for_ci[_ranges(for_ptr[kept], n_for)]
     cand_s = [si]
     cand_aim = [pr.cell_centres[ci]]
     cc = pr.cloud_centres

@@ -62,3 +62,34 @@ def test_partial_table_is_the_full_table_on_its_nodes():
                 np.testing.assert_array_equal(full.covered(cf), part.covered(cp))
         # the other agents' nodes get no slots
         assert all(len(part.route_slots(b, 0)) == 0 for b in range(pr.n_agents) if b != a)
+
+
+def _near_rows(pi, pts, sa, sb, r):
+    """The point-to-piece test written on (n, 2) rows (looks.py before its column form)."""
+    dp = sb - sa
+    dd = np.maximum((dp * dp).sum(1), 1e-18)
+    d = dp[pi]
+    t = np.clip(((pts - sa[pi]) * d).sum(1) / dd[pi], 0.0, 1.0)
+    return ((pts - sa[pi] - t[:, None] * d) ** 2).sum(1) <= (r + looks.TOL) ** 2
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_near_pieces_exact_distance(seed):
+    rng = np.random.default_rng(seed)
+    sa, sb = rng.random((7, 2)) * 10, rng.random((7, 2)) * 10
+    sb[0] = sa[0]  # a zero-length piece: the distance to its point
+    pi = rng.integers(0, 7, 4000)
+    pts = rng.random((4000, 2)) * 12 - 1
+    # points at exactly r from the piece's start, off its far side: on the boundary of the test
+    away = sa[pi[:50]] - sb[pi[:50]]
+    norm = np.linalg.norm(away, axis=1, keepdims=True)
+    pts[:50] = sa[pi[:50]] + 2.0 * np.where(norm > 0, away / np.maximum(norm, 1e-300), [1.0, 0.0])
+    got = looks._near_pieces(pi, pts, sa, sb, 2.0)
+    np.testing.assert_array_equal(got, _near_rows(pi, pts, sa, sb, 2.0))
+    assert got[:50].all()  # distance 2 (+ rounding) is inside the tolerant disc
+    # independently: the distance to the segment by dense sampling, away from the boundary
+    s = np.linspace(0.0, 1.0, 2001)
+    curve = sa[pi][:, None, :] + s[None, :, None] * (sb - sa)[pi][:, None, :]
+    dist = np.sqrt(((curve - pts[:, None, :]) ** 2).sum(2)).min(1)
+    clear = np.abs(dist - 2.0) > 0.01
+    np.testing.assert_array_equal(got[clear], dist[clear] <= 2.0)
