@@ -96,15 +96,21 @@ class CpsatBackend:
         """Decision order: the routes first (the LP is near-integral once they are fixed; README
         "Route branching"), each agent's hinted route before its others; then the tasks, hinted
         ones first, then by single-look reward (a greedy dive). Putting the look values u last
-        (largest first) made no difference under LP branching."""
+        (largest first) made no difference under LP branching.
+
+        The default search (one LP-search worker, no options) never reaches the task part: its
+        deterministic time was identical to the last digit with and without it (7 library
+        instances x 3 seeds, exact-tried.md), so there the strategy lists the routes only (its
+        text cost 1-8 ms); with more workers or any option (a fixed search, say) it is kept."""
         md = self.md
         zs = np.arange(md.z0, md.y0)
         pref = np.zeros(len(zs)) if hint is None else -hint[md.z0 : md.y0]
         order = zs[np.lexsort((pref, md.leaf_agent))]
-        gain = md.lt.gains(md.lt.w, 0, md.lt.n_cands)
-        hx = np.zeros(len(gain)) if hint is None else hint[: md.lt.n_cands]
-        xs = np.lexsort((-gain, -hx))
-        exprs = "".join(f"exprs{{vars:{j} coeffs:1}}" for j in np.concatenate([order, xs]).tolist())
+        if (self.budget.threads or 1) > 1 or self.budget.options:
+            gain = md.lt.gains(md.lt.w, 0, md.lt.n_cands)
+            hx = np.zeros(len(gain)) if hint is None else hint[: md.lt.n_cands]
+            order = np.concatenate([order, np.lexsort((-gain, -hx))])
+        exprs = "".join(f"exprs{{vars:{j} coeffs:1}}" for j in order.tolist())
         return (
             "search_strategy{variable_selection_strategy:CHOOSE_FIRST "
             f"domain_reduction_strategy:SELECT_MAX_VALUE {exprs}}}"
