@@ -38,6 +38,7 @@ import highspy
 import numpy as np
 import scipy.sparse as sp
 
+from .. import interrupt
 from .common import ModelData, T, U, Z
 
 Array = np.ndarray
@@ -160,6 +161,7 @@ class SequenceBound:
                 self.leaf_j9[int(lf)].append(self.r_j9 + i)
         j9_row = {j: self.r_j9 + i for i, (j, _) in enumerate(j9)}
         h = self.h = highspy.Highs()
+        h.HandleUserInterrupt = True  # a signal stops a run (searchopt.interrupt)
         h.setOptionValue("output_flag", False)
         h.setOptionValue("threads", 1)
         lo = np.r_[np.ones(n_ag), np.full(self.n_rows - n_ag, -INF)]
@@ -246,7 +248,7 @@ class SequenceBound:
         prof0 = self.c[: md.lt.n_cands]
         best = math.inf
         for _ in range(MAX_ROUNDS):
-            h.run()
+            interrupt.run_waiting(h.run, h.cancelSolve)
             if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
                 break
             self.stats["dw_rounds"] += 1
@@ -278,6 +280,8 @@ class SequenceBound:
                     added += self._add(lf, tasks)
             if best <= target or added == 0 or time.perf_counter() >= deadline:
                 break
+            if interrupt.requested():
+                break
         if best <= target:
             self.stats["dw_pruned"] += 1
         return best
@@ -292,11 +296,12 @@ class SequenceBound:
             highspy.HighsVarType.kInteger
         ] * len(self.cols)
         m = highspy.Highs()
+        m.HandleUserInterrupt = True
         m.setOptionValue("output_flag", False)
         m.setOptionValue("threads", 1)
         m.setOptionValue("time_limit", max(deadline - time.perf_counter(), 1e-3))
         m.passModel(lp)
-        m.run()
+        interrupt.run_waiting(m.run, m.cancelSolve)
         self.stats["dw_mips"] += 1
         if m.getInfo().primal_solution_status != 2:
             return None
