@@ -70,7 +70,7 @@ def pruning_mass(
         pts, w = np.concatenate([cells, parts]), np.concatenate([cell_w, part_w])
         return vertex_mass(graph, pts, w, r_for)
 
-    if act.size == 0 or (cell_w < 0).any() or (part_w < 0).any():
+    if act.size == 0 or r_for <= 0 or (cell_w < 0).any() or (part_w < 0).any():
         return exact()
     inc, bins = _cell_incidence(graph, cells, r_for)
     mass = np.zeros(graph.positions.shape[0])
@@ -137,7 +137,8 @@ class _VertexBins:
         span = float(np.abs(pos).max()) + r
         self.margin = 1e-12 * span * span
         self.slack = 1e-6 * span + self.margin / r  # beyond any point a margin within reach
-        self.side = r / 2.0
+        extent = float((pos.max(axis=0) - pos.min(axis=0)).max()) + 2 * r
+        self.side = max(r / 2.0, extent / 512)  # at most 512 x 512 bins, whatever r
         self.lo = pos.min(axis=0) - r - self.slack
         first = np.floor((pos - r - self.slack - self.lo) / self.side).astype(np.int64)
         last = np.floor((pos + r + self.slack - self.lo) / self.side).astype(np.int64)

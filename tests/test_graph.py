@@ -424,7 +424,7 @@ def test_pruning_mass_prunes_as_vertex_mass(seed: int, n_parts: int, min_v: int)
 
 
 @settings(max_examples=30, deadline=None)
-@given(st.integers(0, 2**31 - 1), st.sampled_from([0.7, 3.0]))
+@given(st.integers(0, 2**31 - 1), st.sampled_from([0.7, 3.0, 0.02]))
 def test_vertex_bins_pairs_are_the_kd_tree_pairs(seed: int, r: float) -> None:
     # the bin table's pairs against scipy's kd-tree join, points outside the vertices' reach too
     from scipy.spatial import cKDTree
@@ -438,12 +438,15 @@ def test_vertex_bins_pairs_are_the_kd_tree_pairs(seed: int, r: float) -> None:
         act = np.array([0])
     pos = g.positions[act]
     pts = np.column_stack([rng.uniform(-10, 40, 2000), rng.uniform(-10, 30, 2000)])
+    near = pos[rng.integers(len(pos), size=200)] + rng.uniform(-1.2 * r, 1.2 * r, (200, 2))
+    pts = np.concatenate([pts, near])  # some within r of a vertex, some just beyond
     bins = _VertexBins(pos, r, np.zeros(len(pos)))
     got = bins.pairs(pts)
     assert got is not None
     sdm = cKDTree(pos).sparse_distance_matrix(cKDTree(pts), r, output_type="ndarray")
     assert sorted(zip(*got, strict=True)) == sorted(zip(sdm["i"], sdm["j"], strict=True))
     assert len(sdm) > 20
+    assert bins.ptr.size <= 513 * 513 + 1  # a tiny r does not blow up the table
     # a point exactly r from a vertex is inside for the kd-tree; the bins cannot certify it
     edge = pos[:1] + [[r, 0.0]]
     assert bins.pairs(np.concatenate([pts, edge])) is None
