@@ -3,6 +3,7 @@ pool against Dask, and the reports of every kind (all sections, no http(s) refer
 
 from __future__ import annotations
 
+import contextlib
 import os
 import random
 import re
@@ -91,13 +92,17 @@ def test_kill_9_at_random_moments_then_resume_gives_the_uninterrupted_rows(tmp_p
     for _ in range(5):
         p = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)  # fmt: skip
-        # kill at a random moment after this attempt has stored something (load-independent)
-        start = n_done(store)
+        # kill at a random moment after this attempt has stored a random number of tasks:
+        # counted in tasks, not seconds, so that it stays mid-run however fast a mission is
+        # (a fixed 0-1 s wait outlasted the whole remaining sweep once missions got faster)
+        target = n_done(store) + rng.randint(1, 6)
         t_end = time.time() + 120
-        while n_done(store) <= start and time.time() < t_end and p.poll() is None:
-            time.sleep(0.05)
-        time.sleep(rng.uniform(0.0, 1.0))
-        os.killpg(p.pid, signal.SIGKILL)
+        while n_done(store) < target and time.time() < t_end and p.poll() is None:
+            time.sleep(0.01)
+        time.sleep(rng.uniform(0.0, 0.05))
+        if p.poll() is None:
+            with contextlib.suppress(ProcessLookupError):  # it may end between poll and kill
+                os.killpg(p.pid, signal.SIGKILL)
         p.wait()
         d = load(store)
         done = set(d["tasks"].loc[d["tasks"]["status"] == "done", "id"])
