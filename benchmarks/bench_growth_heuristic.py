@@ -1,6 +1,6 @@
 """Cost growth of one GBMPS replan (issue 9 part 4, heuristic half).
 
-    python benchmarks/bench_growth_heuristic.py [--quick] [--seeds 2] [--epochs 33]
+    python benchmarks/bench_growth_heuristic.py [--quick] [--seeds 2] [--epochs 33] [--note TEXT]
 
 The paper scenario is the base point (M = 4 agents, horizon l = 3, a 70 x 70 grid, 1500
 particles); one factor at a time is varied: agents M = 1..16, horizon l = 1..5, grid side
@@ -121,6 +121,9 @@ def main() -> None:
     ap.add_argument("--epochs", type=int, default=33, help="epochs advanced per run")
     default = Path(__file__).parent / "results" / "growth_heuristic.json"
     ap.add_argument("--out", default=str(default))
+    ap.add_argument(
+        "--note", default="", help="what else ran on the machine (recorded with its load average)"
+    )
     a = ap.parse_args()
     base = load_scenario(scenario_path("paper"))
     grid: dict[str, list[int]] = {
@@ -152,7 +155,7 @@ def main() -> None:
             "cpus": os.cpu_count(),
             "python": platform.python_version(),
             "load_average": os.getloadavg(),
-            "note": "shared machine: other engineers' jobs ran at the same time",
+            "note": a.note,
         },
         "base": {"agents": 4, "horizon": 3, "side": 70, "particles": 1500},
         "seeds": seeds,

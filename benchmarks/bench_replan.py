@@ -1,6 +1,6 @@
 """Speed of the GBMPS heuristics on the paper scenario (issue: one replan, one mission).
 
-    python benchmarks/bench_replan.py [--seeds 5] [--out benchmarks/results/replan.json]
+    python benchmarks/bench_replan.py [--seeds 5] [--out benchmarks/results/replan.json] [--note TEXT]
 
 1. One replan of 4 agents: team HorizonProblems (all 4 agents planning) snapshotted along
    coupled runs of the paper scenario; each is timed, per planner, as
@@ -106,6 +106,9 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--out", default=str(Path(__file__).parent / "results" / "replan.json"))
+    ap.add_argument(
+        "--note", default="", help="what else ran on the machine (recorded with its load average)"
+    )
     a = ap.parse_args()
     res = {
         "machine": {
@@ -113,7 +116,7 @@ def main() -> None:
             "cpus": os.cpu_count(),
             "python": platform.python_version(),
             "load_average_at_start": os.getloadavg(),
-            "note": "shared machine: other engineers' jobs ran at the same time",
+            "note": a.note,
         },
         "replan_4_agents": replan_times(a.seeds),
         "mission_1h_4_agents_coupled": mission_times(a.seeds),
