@@ -1,6 +1,7 @@
 """Speed of the GBMPS heuristics on the paper scenario (issue: one replan, one mission).
 
-    python benchmarks/bench_replan.py [--seeds 5] [--out benchmarks/results/replan.json] [--note TEXT]
+    python benchmarks/bench_replan.py [--seeds 5] [--out benchmarks/results/replan.json]
+                                      [--note TEXT]
 
 1. One replan of 4 agents: team HorizonProblems (all 4 agents planning) snapshotted along
    coupled runs of the paper scenario; each is timed, per planner, as
