@@ -75,33 +75,49 @@ def _run(h: highspy.Highs) -> None:
     interrupt.run_waiting(h.run, h.cancelSolve)
 
 
-def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
+def _configured(budget: Budget, mip: bool) -> highspy.Highs:
+    """A quiet, single-thread Highs with the budget's seed and the feasibility tolerances."""
     h = _new_highs()
     h.setOptionValue("output_flag", False)
     h.setOptionValue("random_seed", budget.seed)
     h.setOptionValue("threads", 1)
-    h.setOptionValue("presolve", "off" if not integer else "choose")
     h.setOptionValue("primal_feasibility_tolerance", FEAS_TOL)
-    if integer:
+    if mip:
         h.setOptionValue("mip_feasibility_tolerance", FEAS_TOL)
-    lp = highspy.HighsLp()
-    lp.num_col_ = md.n
-    lp.col_cost_ = np.zeros(md.n)
-    lp.col_lower_ = np.zeros(md.n)
-    lp.col_upper_ = md.ub.astype(float)
-    a, lo, hi = _matrix(md.rows, md.n)
+    return h
+
+
+def _pass(
+    h: highspy.Highs,
+    rows: list[Row],
+    cost: Array,
+    ub: Array,
+    integrality: list[highspy.HighsVarType] | None = None,
+) -> None:
+    """max cost.v over 0 <= v <= ub and the rows, handed to ``h`` as one column-wise model."""
+    n = len(cost)
+    a, lo, hi = _matrix(rows, n)
     a = a.tocsc()
-    lp.num_row_ = a.shape[0]
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n, a.shape[0]
+    lp.col_cost_, lp.sense_ = cost, highspy.ObjSense.kMaximize
+    lp.col_lower_, lp.col_upper_ = np.zeros(n), ub
     lp.row_lower_, lp.row_upper_ = lo, hi
     lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-    lp.a_matrix_.start_ = a.indptr
-    lp.a_matrix_.index_ = a.indices
-    lp.a_matrix_.value_ = a.data
-    lp.sense_ = highspy.ObjSense.kMaximize
+    lp.a_matrix_.start_, lp.a_matrix_.index_, lp.a_matrix_.value_ = a.indptr, a.indices, a.data
+    if integrality is not None:
+        lp.integrality_ = integrality
+    h.passModel(lp)
+
+
+def _highs(md: ModelData, integer: bool, budget: Budget) -> highspy.Highs:
+    h = _configured(budget, integer)
+    h.setOptionValue("presolve", "off" if not integer else "choose")
+    integrality = None
     if integer:
         ik, ck = highspy.HighsVarType.kInteger, highspy.HighsVarType.kContinuous
-        lp.integrality_ = [ik if k in (X, Z) else ck for k in md.kind]
-    h.passModel(lp)
+        integrality = [ik if k in (X, Z) else ck for k in md.kind]
+    _pass(h, md.rows, np.zeros(md.n), md.ub.astype(float), integrality)
     return h
 
 
@@ -388,23 +404,9 @@ class RouteBranching:
         only if that bound does not prune against the incumbent ``inc``, its MIP."""
         lf = LeafFlow(self.md, combo)
         cost, const = lf.cost(self.c)
-        h = _new_highs()
-        h.setOptionValue("output_flag", False)
-        h.setOptionValue("random_seed", self.budget.seed)
-        h.setOptionValue("threads", 1)
-        h.setOptionValue("primal_feasibility_tolerance", FEAS_TOL)
-        h.setOptionValue("mip_feasibility_tolerance", FEAS_TOL)
+        h = _configured(self.budget, True)
         h.setOptionValue("solver", "ipm")
-        a, lo, hi = _matrix(lf.rows, lf.n)
-        a = a.tocsc()
-        lp = highspy.HighsLp()
-        lp.num_col_, lp.num_row_ = lf.n, a.shape[0]
-        lp.col_cost_, lp.sense_ = cost, highspy.ObjSense.kMaximize
-        lp.col_lower_, lp.col_upper_ = np.zeros(lf.n), np.ones(lf.n)
-        lp.row_lower_, lp.row_upper_ = lo, hi
-        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
-        lp.a_matrix_.start_, lp.a_matrix_.index_, lp.a_matrix_.value_ = a.indptr, a.indices, a.data
-        h.passModel(lp)
+        _pass(h, lf.rows, cost, np.ones(lf.n))
         _limit(h, deadline)
         _run(h)
         self.stats["flow_lps"] += 1
