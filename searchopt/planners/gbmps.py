@@ -30,6 +30,7 @@ from ..looks import LookTable, build_looks, for_elements
 from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
+from . import kernels
 from .schedule import assignment, assignment_applies, greedy_slots, improve, tree_greedy
 
 Array = np.ndarray
@@ -41,6 +42,14 @@ def best_schedule(
     """The final schedule on one route: exact assignment where it applies, else greedy + ascent."""
     if len(slots) and assignment_applies(lt, slots):
         return assignment(lt, slots, u)[1]
+    if kernels.AVAILABLE and lt.problem.sensor.slew_km is None:  # the same loops, compiled
+        sl = np.asarray(slots, np.int64)
+        lo, hi = lt.slot_ptr[sl], lt.slot_ptr[sl + 1]
+        arrays = (lo, hi, lt.cov_ptr, lt.cov_el, lt.cand_pd, lt.cand_miss)
+        if start is None:
+            start = kernels.compiled().greedy(*arrays, u)
+        out: Array = kernels.compiled().improve(*arrays, np.asarray(start, np.int64), u, 4)
+        return out
     if start is None:
         last = lt.problem.agents[a].last_aim
         start = greedy_slots(lt, slots, u.copy(), None if last is None else np.asarray(last), -1)[0]
@@ -89,14 +98,41 @@ class PathScorer(Protocol):
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores: ...
 
 
+@dataclass(frozen=True)
 class ForScorer:
-    """Decoupled (method 1): r(P) is the FOR(P) reward, eq (17), with P_D(P) the sensor's P_D."""
+    """Decoupled (method 1): r(P) is the FOR(P) reward, eq (17), with P_D(P) the sensor's P_D.
+
+    Only the chosen paths need tasks. ``tables`` says how they are built: "paths", one look
+    table per chosen path, after the path is chosen; "one", one table of every slot before
+    planning (the same tasks: :func:`build_looks` gives a node the same candidates and coverage
+    in either); "auto" (default), whichever :func:`one_table_cheaper` expects to be faster.
+    """
+
+    tables: str = "auto"
 
     def table(self, pr: HorizonProblem) -> LookTable | None:
+        if self.tables == "one" or (self.tables == "auto" and one_table_cheaper(pr)):
+            return build_looks(pr)
         return None
 
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
         return PathScores(for_scores(pr, a, u, own=path_rate(pr)))
+
+
+# A build_looks call costs about as much as FIXED_SLOTS slots before its first slot (numpy's
+# per-call overhead: benchmarks/bench_decoupled_tables.py fits time = fixed + per-slot * slots)
+FIXED_SLOTS = 65
+
+
+def one_table_cheaper(pr: HorizonProblem) -> bool:
+    """True when one look table of every slot should cost less than M tables of one path each.
+
+    Cost model: a table costs FIXED_SLOTS + its slots; the M path tables have, on average, the
+    mean route slot count of each agent.
+    """
+    every = sum(len(n.epochs) for a in range(pr.n_agents) for n in pr.nodes(a))
+    paths = sum(np.mean([len(r.epochs) for r in pr.routes(a)]) for a in range(pr.n_agents))
+    return bool(every - paths <= FIXED_SLOTS * (pr.n_agents - 1))
 
 
 class ScheduleScorer:
@@ -153,8 +189,13 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
         table = full if full is not None else build_looks(pr, {a: pr.routes(a)[r].nodes})
         start = None if scores.starts is None else scores.starts[r]
         choice = best_schedule(table, a, table.route_slots(a, r), u, start=start)
-        for c in choice[choice >= 0]:
-            table.apply(u, int(c))
+        if kernels.AVAILABLE:
+            kernels.compiled().apply_all(
+                u, np.asarray(choice, np.int64), table.cov_ptr, table.cov_el, table.cand_miss
+            )
+        else:
+            for c in choice[choice >= 0]:
+                table.apply(u, int(c))
         aims = tuple(
             None if c < 0 else (float(table.cand_aim[c][0]), float(table.cand_aim[c][1]))
             for c in choice

@@ -1,0 +1,31 @@
+"""Compiled loops of the sensor scheduler on one route (eqs 11-14), when numba is installed.
+
+The schedulers in :mod:`.schedule` spend their time in numpy calls on a handful of candidates
+per epoch (a route has about 15 epochs of about 20 tasks); :mod:`._jit` runs the same loops
+compiled. They compute the same doubles in the same order as the numpy code, so the plans are
+the same bit for bit (tests/test_kernels.py checks both on many random tables):
+
+* a task's reward (11) is P_D times the sum of u over its covered elements, summed as
+  ``np.add.reduceat`` sums one segment: the first value plus numpy's pairwise sum of the
+  rest (numpy's ``pairwise_sum``: plain below 8 values, 8 interleaved partial sums up to 128,
+  halves above);
+* update (12) multiplies the covered mass by 1 - P_D, and taking a task out divides by it.
+
+numba is imported, and the loops compiled or loaded from numba's disk cache, on the first
+call of :func:`compiled` (about 0.9 s once per process), not when searchopt is imported.
+Without numba (:data:`AVAILABLE` False) the planners use the numpy code.
+"""
+
+from __future__ import annotations
+
+from importlib.util import find_spec
+from types import ModuleType
+
+AVAILABLE = find_spec("numba") is not None
+
+
+def compiled() -> ModuleType:
+    """The compiled loops (``greedy``, ``improve``, ``apply_all``): module :mod:`._jit`."""
+    from . import _jit
+
+    return _jit

@@ -1,0 +1,41 @@
+"""Decoupled GBMPS builds its chosen paths' tasks from one table or from a table per path: the
+same plans either way, and the cost model that picks one."""
+
+from __future__ import annotations
+
+import pytest
+
+from searchopt.planners.gbmps import FIXED_SLOTS, ForScorer, one_table_cheaper, plan_gbmps
+
+from .helpers import make_problem
+
+
+@pytest.mark.parametrize("slew", [None, 1.0])
+@pytest.mark.parametrize("objective", ["rate", "reward"])
+@pytest.mark.parametrize("seed", range(5))
+def test_one_table_and_path_tables_give_one_plan(seed, objective, slew):
+    pr = make_problem(
+        seed,
+        n_agents=3,
+        n_particles=12,
+        scale=2.0,
+        objective=objective,
+        slew=slew,
+        n_fixed=seed % 2,
+        falloff=0.3 * (seed % 3 == 2),
+    )
+    plans = [plan_gbmps(pr, ForScorer(t)) for t in ("paths", "one", "auto")]
+    assert plans[0] == plans[1] == plans[2]
+    # something was scheduled: the comparison is not vacuous
+    assert any(x is not None for ap in plans[0].agents for x in ap.aims)
+
+
+def test_cost_model_by_hand():
+    pr = make_problem(1, n_agents=3, n_particles=4, scale=2.0)
+    every = sum(len(n.epochs) for a in range(3) for n in pr.nodes(a))
+    mean_path = [sum(len(r.epochs) for r in pr.routes(a)) / len(pr.routes(a)) for a in range(3)]
+    assert one_table_cheaper(pr) == (every - sum(mean_path) <= FIXED_SLOTS * 2)
+    one = make_problem(1, n_agents=1, n_particles=4, scale=2.0)
+    # one agent with several routes: its one path always has fewer slots than its whole tree
+    assert len(one.routes(0)) > 1
+    assert not one_table_cheaper(one)
