@@ -125,59 +125,109 @@ def _epochs_in(s: float, e: float, step: float) -> tuple[int, ...]:
     return tuple(k for k in range(first, last) if k * step < e)
 
 
-_EDGE_KM: dict[bytes, float] = {}
+_EDGE_KM: dict[tuple[float, float, float, float], float] = {}
 
 
-def _edge_km(p: Array, q: Array) -> float:
-    """|q - p| (km), remembered by end points: the lattice's edges recur in every tree."""
-    key = p.tobytes() + q.tobytes()
+def _edge_km(px: float, py: float, qx: float, qy: float) -> float:
+    """|q - p| (km) by numpy's norm, remembered by end points: the lattice's edges recur in
+    every tree (keyed by the coordinates, so every G_k of one base shares them)."""
+    key = (px, py, qx, qy)
     d = _EDGE_KM.get(key)
     if d is None:
         if len(_EDGE_KM) > 100_000:
             _EDGE_KM.clear()
-        d = _EDGE_KM[key] = float(np.linalg.norm(q - p))
+        d = _EDGE_KM[key] = float(np.linalg.norm(np.array([qx, qy]) - np.array([px, py])))
     return d
 
 
 def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> RouteTree:
-    """The route tree of one agent, every candidate path's prefixes built once."""
+    """The route tree of one agent, every candidate path's prefixes built once.
+
+    Epochs fall at multiples of ``step`` along the route from the UAV (models/README.md), on an
+    edge pq at p + f (q - p), f = (k step - start) / (end - start), in Python floats (numpy's
+    float64 operations, bit for bit). The positions of all nodes are one array, and those of
+    all routes one gather from it, handed out as read-only slices: a numpy call or two per
+    node and per route were most of the time.
+    """
     pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
     lc = float(sum(np.linalg.norm(q - p) for p, q in zip(pts[:-1], pts[1:], strict=True)))
     ep0 = _epochs_in(0.0, lc, step)
-    nodes = [RouteNode(-1, (), ep0, 0.0, lc, along(pts, np.asarray(ep0) * step))]
-    index: dict[tuple[int, ...], int] = {(): 0}
-    routes: list[Route] = []
-    pos = graph.positions
     xy = graph.xy
-    for path in candidate_paths(graph, agent, horizon):
-        chain, start = [0], lc
+    # per node: parent, prefix, epochs, start_km, end_km, first row in the positions
+    info: list[tuple[int, tuple[int, ...], tuple[int, ...], float, float, int]] = [
+        (-1, (), ep0, 0.0, lc, 0)
+    ]
+    flat: list[float] = []  # the positions of the nodes after the root, x y x y ...
+    index: dict[tuple[int, ...], int] = {(): 0}
+    rows: list[int] = []  # every route's rows, route after route
+    cut = [0]
+    chains: list[tuple[int, ...]] = []
+    paths = candidate_paths(graph, agent, horizon)
+    n0 = len(ep0)
+    for path in paths:
+        chain, parent = [0], 0
+        rows.extend(range(n0))
         for j in range(1, len(path)):
             pre = path[1 : j + 1]
-            p, q = pos[path[j - 1]], pos[path[j]]
-            end = start + _edge_km(p, q)
-            if pre not in index:
-                index[pre] = len(nodes)
+            n = index.get(pre)
+            if n is None:
+                start = info[parent][4]
+                (px, py), (qx, qy) = xy[path[j - 1]], xy[path[j]]
+                end = start + _edge_km(px, py, qx, qy)
                 ep = _epochs_in(start, end, step)
-                uav = np.zeros((0, 2))
-                if ep:  # p + f (q - p) in Python floats: numpy's float64 ops, one array call
-                    (px, py), (qx, qy) = xy[path[j - 1]], xy[path[j]]
-                    den = max(end - start, 1e-12)
-                    fs = [(k * step - start) / den for k in ep]
-                    uav = np.array([(px + f * (qx - px), py + f * (qy - py)) for f in fs])
-                nodes.append(RouteNode(index[path[1:j]], pre, ep, start, end, uav))
-            chain.append(index[pre])
-            start = end
-        ep_all = np.array([e for n in chain for e in nodes[n].epochs], dtype=int)
-        uav_all = np.concatenate([nodes[n].uav for n in chain]).reshape(-1, 2)
-        routes.append(Route(tuple(path), tuple(chain), ep_all, uav_all, start))
-    return RouteTree(tuple(nodes), tuple(routes), graph, agent, horizon, step)
+                n = index[pre] = len(info)
+                info.append((parent, pre, ep, start, end, n0 + len(flat) // 2))
+                den = max(end - start, 1e-12)
+                for k in ep:
+                    f = (k * step - start) / den
+                    flat.append(px + f * (qx - px))
+                    flat.append(py + f * (qy - py))
+            i = info[n]
+            rows.extend(range(i[5], i[5] + len(i[2])))
+            chain.append(n)
+            parent = n
+        chains.append(tuple(chain))
+        cut.append(len(rows))
+    uav_nodes = np.concatenate(
+        [along(pts, np.asarray(ep0) * step), np.array(flat, float).reshape(-1, 2)]
+    )
+    k_nodes = np.array([k for i in info for k in i[2]], dtype=int)
+    nodes = tuple(
+        RouteNode(i[0], i[1], i[2], i[3], i[4], _frozen(uav_nodes[i[5] : i[5] + len(i[2])]))
+        for i in info
+    )
+    take = np.array(rows, dtype=np.int64)
+    uav, eps = _frozen(uav_nodes[take]), _frozen(k_nodes[take])
+    routes = tuple(
+        Route(tuple(path), chain, eps[a:b], uav[a:b], info[chain[-1]][4])
+        for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
+    )
+    return RouteTree(nodes, routes, graph, agent, horizon, step)
 
 
-def polyline(points: list[Array] | Array) -> tuple[Array, Array]:
+def _frozen(a: Array) -> Array:
+    a.setflags(write=False)  # handed out as shared slices
+    return a
+
+
+def segment_lengths(points: list[Array] | Array) -> Array:
+    """|p_{i+1} - p_i| of consecutive points: ``np.linalg.norm(np.diff(pts, axis=0), axis=1)``
+    bit for bit (the same subtraction, squares, sum and root) without its Python overhead."""
+    pts = np.asarray(points, float).reshape(-1, 2)
+    d = pts[1:] - pts[:-1]
+    d *= d
+    out: Array = np.sqrt(np.add.reduce(d, axis=1))
+    return out
+
+
+def polyline(points: list[Array] | Array, seg: Array | None = None) -> tuple[Array, Array]:
     """(arc length at each vertex, vertex) of the polyline through ``points``, repeated points
-    dropped: the table :func:`along` interpolates (kept by a UAV flying one route)."""
+    dropped: the table :func:`along` interpolates (kept by a UAV flying one route). ``seg``:
+    the :func:`segment_lengths` of the points, if already computed."""
     pts = np.asarray(points, float)
-    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    seg = segment_lengths(pts) if seg is None else seg
+    if seg.all():  # no repeated point (the usual case): nothing to drop
+        return np.concatenate([[0.0], np.cumsum(seg)]), pts
     keep = np.concatenate([[True], seg > 0])  # np.interp needs increasing abscissae
     return np.concatenate([[0.0], np.cumsum(seg[seg > 0])]), pts[keep]
 

@@ -30,7 +30,7 @@ from .graph import Graph
 from .problem import HorizonProblem
 from .registry import PlannerPreset
 from .registry import planner as preset_named
-from .routes import along, polyline
+from .routes import along, polyline, segment_lengths
 from .world import Agent, World, snapshot
 
 Array = np.ndarray
@@ -191,9 +191,9 @@ class Simulator:
             ag.route_uav = pr.route_for(i, ap.path).uav
             ag.route_v = list(ag.committed) + list(ap.path[1:])
             ag.route_pts = np.array([ag.position] + [w.graph.positions[v] for v in ag.route_v])
-            seg = np.linalg.norm(np.diff(ag.route_pts, axis=0), axis=1)
-            ag.route_cum = np.concatenate([[0.0], np.cumsum(seg)])  # once per plan, not per period
-            ag.route_line = polyline(ag.route_pts)
+            seg = segment_lengths(ag.route_pts)  # once per plan, for both tables
+            ag.route_cum = np.concatenate([[0.0], np.cumsum(seg)])
+            ag.route_line = polyline(ag.route_pts, seg)
             ag.flown = 0.0
         self.replan_ms.append(1e3 * (time.perf_counter() - t0))
         self.calls += 1

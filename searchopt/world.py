@@ -241,7 +241,7 @@ def snapshot(
     step = sc.uav.speed_km_s * world.sensor.period
     trees = build_trees(world.graph, states, sc.planner.horizon, step)
     n_ep = max(required_epochs(trees), int(fe.max()) + 1 if len(fe) else 0)
-    draw = copy.deepcopy(world.streams.plan) if rng is None else rng
+    draw = _copy_stream(world.streams.plan) if rng is None else rng
     b = world.belief
     return HorizonProblem(
         grid=b.grid,
@@ -270,3 +270,20 @@ def snapshot(
         },
         trees=trees,
     )
+
+
+_BIT_GENERATORS = (np.random.PCG64, np.random.PCG64DXSM, np.random.MT19937, np.random.Philox)
+
+
+def _copy_stream(rng: np.random.Generator) -> np.random.Generator:
+    """A generator that draws what ``rng`` would draw next, leaving ``rng`` as it was.
+
+    The bit generator's state copied into a fresh one (a third of deepcopy's time); other
+    bit generators than numpy's are deep-copied.
+    """
+    bg = rng.bit_generator
+    if type(bg) not in _BIT_GENERATORS:
+        return copy.deepcopy(rng)
+    fresh = type(bg)(0)
+    fresh.state = bg.state
+    return np.random.Generator(fresh)

@@ -288,10 +288,12 @@ def _fold_everywhere(x, hi):
     return np.minimum(np.where(y > hi, 2 * hi - y, y), hi)
 
 
+@pytest.mark.parametrize("even", [False, True])
 @pytest.mark.parametrize("start", ["inside", "walls", "top"])
-def test_random_walk_paths_equal_the_plain_draw_cumsum_and_fold(start):
-    # Motion.paths (epoch-by-epoch cumulation, fold skipped when all inside) gives the floats of
-    # normal draws scaled, np.cumsum over epochs, added to the start and folded everywhere
+def test_random_walk_paths_equal_the_plain_draw_cumsum_and_fold(start, even):
+    # Motion.paths (epoch-by-epoch cumulation, fold skipped when all inside, evenly spaced
+    # epochs scaled by a scalar) gives the floats of normal draws scaled, np.cumsum over
+    # epochs, added to the start and folded everywhere
     w, h = 6.0, 4.0  # unequal sides: the all-inside test must use each axis's own side
     rng = np.random.default_rng(5)
     pos = rng.random((300, 2)) * [w, h]
@@ -300,7 +302,7 @@ def test_random_walk_paths_equal_the_plain_draw_cumsum_and_fold(start):
     if start == "top":  # every coordinate in (0, w], some y beyond h: folded all the same
         pos[:, 0], pos[:, 1] = 1.0 + 4.0 * pos[:, 0] / w, h - 1e-3
     m = Motion("random_walk", {"inside": 1e-4, "top": 0.01, "walls": 0.3}[start], w, h)
-    off = np.array([0.0, 15.0, 30.0, 60.0, 75.0])
+    off = np.arange(7) * 15.0 if even else np.array([0.0, 15.0, 30.0, 60.0, 75.0])
     got = m.paths(pos, np.zeros_like(pos), off, np.random.default_rng(9))
     r = np.random.default_rng(9)
     dt = np.diff(np.concatenate([[0.0], off]))

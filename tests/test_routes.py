@@ -8,7 +8,14 @@ from hypothesis import strategies as st
 
 from searchopt.graph import Graph, hex_lattice
 from searchopt.pruning import dynamic_graph
-from searchopt.routes import AgentState, along, candidate_paths, route_tree
+from searchopt.routes import (
+    AgentState,
+    along,
+    candidate_paths,
+    polyline,
+    route_tree,
+    segment_lengths,
+)
 
 BASE = hex_lattice(30.0, 24.0, 3.0)
 
@@ -102,3 +109,28 @@ def test_tree_epochs_are_its_routes(seed: int, horizon: int, step: float) -> Non
         BASE.positions, np.zeros((0, 2), int), np.eye(1, len(BASE.positions), v)[0] > 0, "x"
     )
     assert route_tree(isolated, AgentState(tuple(g.positions[v]), (v,)), 2, step).n_epochs == 0
+
+
+def test_segment_lengths_and_polyline_are_numpys_norm_and_the_masked_table():
+    # bit for bit against np.linalg.norm(np.diff(...), axis=1) and the table with repeated
+    # points masked out, on random polylines at scales 1e-3..1e3 with repeated points
+    rng = np.random.default_rng(4)
+    for _ in range(3000):
+        n = int(rng.integers(1, 8))
+        p = rng.normal(0.0, 10.0 ** rng.uniform(-3, 3), (n, 2)) + rng.uniform(0, 75, 2)
+        if n > 1 and rng.random() < 0.3:
+            p[rng.integers(1, n)] = p[rng.integers(0, n)]
+        seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
+        assert segment_lengths(p).tobytes() == seg.tobytes()
+        cum, pts = polyline(p)
+        keep = np.concatenate([[True], seg > 0])
+        assert cum.tobytes() == np.concatenate([[0.0], np.cumsum(seg[seg > 0])]).tobytes()
+        assert pts.tobytes() == p[keep].tobytes()
+        assert polyline(list(p), seg)[0].tobytes() == cum.tobytes()
+
+
+def test_route_tree_arrays_are_read_only_slices():
+    # the nodes' and routes' arrays share one buffer each: nobody may write through them
+    tree = route_tree(BASE, AgentState((4.0, 5.0), (int(np.flatnonzero(BASE.active)[9]),)), 3, 1.1)
+    for arr in [n.uav for n in tree.nodes] + [a for r in tree.routes for a in (r.uav, r.epochs)]:
+        assert not arr.flags.writeable

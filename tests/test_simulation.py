@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 from pathlib import Path
 
@@ -13,7 +14,7 @@ from searchopt.evaluate import check_plan, evaluate
 from searchopt.registry import get
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator, planning_instances, simulate
-from searchopt.world import snapshot
+from searchopt.world import _copy_stream, snapshot
 
 SMALL = scenario_path("small")
 REGRESSION = Path(__file__).parent / "data" / "regression_metrics.json"
@@ -132,6 +133,26 @@ def test_snapshot_is_pure(small):
     assert sim.world.streams.plan.bit_generator.state == state
     np.testing.assert_array_equal(a.part_pos, b.part_pos)
     assert [r.path for r in a.routes(0)] == [r.path for r in b.routes(0)]
+    # the draw is the one the run would take next (from a deep copy of its stream)
+    c = snapshot(sim.world, rng=copy.deepcopy(sim.world.streams.plan))
+    assert a.part_pos.tobytes() == c.part_pos.tobytes()
+
+
+@pytest.mark.parametrize("kind", ["PCG64", "PCG64DXSM", "MT19937", "Philox", "SFC64"])
+def test_stream_copy_draws_what_the_stream_would(kind):
+    rng = np.random.Generator(getattr(np.random, kind)(11))
+    rng.standard_normal(3)
+    rng.random()  # PCG64 keeps a spare 32-bit word: the copy must keep it too
+    rng.integers(0, 2**31, dtype=np.uint32)
+    ref = copy.deepcopy(rng)
+    twin = _copy_stream(rng)
+    z = rng.standard_normal(50).tobytes()
+    assert z == ref.standard_normal(50).tobytes()  # the original is left as it was
+    assert twin.standard_normal(50).tobytes() == z
+    assert (
+        twin.integers(0, 2**31, 9, dtype=np.uint32).tolist()
+        == rng.integers(0, 2**31, 9, dtype=np.uint32).tolist()
+    )
 
 
 def test_dumping_instances_mid_run_leaves_the_run_identical(small):
