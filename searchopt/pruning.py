@@ -83,12 +83,16 @@ def pruning_mass(
         vi, pj = near
         mass[act] += np.bincount(vi, weights=part_w[pj], minlength=act.size)
         terms[act] += np.bincount(vi, minlength=act.size)
+    else:
+        vi, pj = np.zeros(0, np.int64), np.zeros(0, np.int64)
     slack = 4.0 * terms * 2.0**-53 * mass
     free = graph.active.copy()
     free[np.asarray(keep, np.int64)] = False  # kept whatever their mass
     sure = (mass - slack >= threshold) | (mass + slack < threshold)
     if not sure[free].all():
-        return exact()
+        unsure = np.flatnonzero(~sure[act] & free[act])  # local (act) indices
+        if not _order_free(inc, cell_w, vi, part_w[pj], unsure):
+            return exact()
     alive = graph.active & (mass >= threshold)
     alive[np.asarray(keep, np.int64)] = True
     if alive.sum() < min_vertices and act.size > min_vertices:
@@ -97,6 +101,33 @@ def pruning_mass(
         if not (mass - slack)[top].min() > (mass + slack)[rest].max():  # the largest: clear cut
             return exact()
     return mass
+
+
+def _order_free(inc: Any, cell_w: FloatArray, vi: IntArray, pw: FloatArray, u: IntArray) -> bool:
+    """Whether the masses of the (local) vertices ``u`` are vertex_mass's bit for bit.
+
+    They are when each one's non-zero terms are all the same float and all cells' or all
+    particles': a sum of k equal terms is the same in every order, and zeros (of either sign,
+    added to a non-negative partial sum from +0.0) change no partial sum. That is the usual tie
+    at the threshold: k untouched particles of weight 1/N_p whose sum is the threshold
+    (15 x 1/1500 = 0.01 on the paper scenario), where the bound alone cannot decide.
+    """
+    sub = inc[u]  # CSR rows of u: their cells
+    cw = cell_w[sub.indices]
+    c_own = np.repeat(np.arange(u.size), np.diff(sub.indptr))
+    local = np.full(inc.shape[0], -1, np.int64)
+    local[u] = np.arange(u.size)
+    p_own = local[vi]
+    p_own, p_w = p_own[p_own >= 0], pw[p_own >= 0]
+    own = np.concatenate([c_own[cw != 0], p_own[p_w != 0]])
+    val = np.concatenate([cw[cw != 0], p_w[p_w != 0]])
+    lo, hi = np.full(u.size, np.inf), np.full(u.size, -np.inf)
+    np.minimum.at(lo, own, val)
+    np.maximum.at(hi, own, val)
+    n_cells = np.bincount(c_own[cw != 0], minlength=u.size)
+    n_parts = np.bincount(p_own[p_w != 0], minlength=u.size)
+    one_kind = (n_cells == 0) | (n_parts == 0)
+    return bool(((lo == hi) & one_kind).all())
 
 
 _INCIDENCE: weakref.WeakKeyDictionary[Graph, dict[Any, Any]] = weakref.WeakKeyDictionary()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from unittest import mock
 
 import networkx as nx
 import numpy as np
@@ -417,10 +418,51 @@ def test_pruning_mass_prunes_as_vertex_mass(seed: int, n_parts: int, min_v: int)
     for t in [ref[rng.integers(len(ref))], float(np.median(ref)), 1e9, 1e-12]:
         got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, keep, min_v)
         assert (_kept(g, got, t, keep, min_v) == _kept(g, ref, t, keep, min_v)).all()
-    # a mass exactly at the threshold is a decision pruning_mass cannot certify: vertex_mass
+    # a mass exactly at the threshold is a decision the rounding bound cannot certify: the
+    # vertices in doubt get vertex_mass's value (their terms are order-free, or vertex_mass all)
     t = float(ref[ref > 0][0])
     got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, [], 0)
-    assert np.array_equal(got, ref)
+    assert (_kept(g, got, t, [], 0) == _kept(g, ref, t, [], 0)).all()
+    assert got[ref == t].tobytes() == ref[ref == t].tobytes()
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_pruning_mass_ties_of_equal_weights_need_no_vertex_mass(seed: int) -> None:
+    # the paper's tie: untouched particles of weight 1/N_p, k of them near a vertex, threshold
+    # k / N_p. Sums of equal terms are the same in any order, so the masses are vertex_mass's
+    # bit for bit without calling it (zero cells, of either sign, change no sum); one odd
+    # weight near a vertex in doubt makes the order matter again: then vertex_mass decides
+    import searchopt.pruning as pruning
+
+    rng = np.random.default_rng(seed)
+    g = hex_lattice(30.0, 20.0, R_FOR)
+    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
+    cw = np.where(rng.random(300) < 0.5, 0.0, -0.0)
+    n = int(rng.integers(50, 600))
+    centre = rng.uniform([5, 5], [25, 15], (3, 2))
+    parts = centre[rng.integers(3, size=n)] + rng.normal(0, 2.0, (n, 2))
+    pw = np.full(n, 1.0 / n) if seed % 2 else np.full(n, rng.random())
+    ref = vertex_mass(g, np.concatenate([cells, parts]), np.concatenate([cw, pw]), R_FOR)
+    t = float(rng.choice(ref[ref > 0]))  # exactly some vertex's mass
+    calls: list[int] = []
+
+    def counted(*a):
+        calls.append(1)
+        return vertex_mass(*a)
+
+    with mock.patch.object(pruning, "vertex_mass", counted):
+        got = pruning_mass(g, cells, cw, parts, pw, R_FOR, t, [], 0)
+        assert got.tobytes() == ref.tobytes() and not calls
+        doubt = np.flatnonzero(ref == t)[0]
+        near = np.flatnonzero(np.hypot(*(parts - g.positions[doubt]).T) <= R_FOR)
+        odd = pw.copy()
+        odd[near[0]] *= 0.2 + rng.random()
+        ref2 = vertex_mass(g, np.concatenate([cells, parts]), np.concatenate([cw, odd]), R_FOR)
+        t2 = float(ref2[doubt])  # the vertex's new mass, still exactly the threshold
+        got2 = pruning_mass(g, cells, cw, parts, odd, R_FOR, t2, [], 0)
+    assert (_kept(g, got2, t2, [], 0) == _kept(g, ref2, t2, [], 0)).all()
+    if len(near) > 1:  # mixed weights where a decision is in doubt: vertex_mass was asked
+        assert calls and got2.tobytes() == ref2.tobytes()
 
 
 @settings(max_examples=30, deadline=None)
