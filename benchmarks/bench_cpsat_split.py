@@ -1,7 +1,7 @@
 """Where CP-SAT's time goes on the library instances, beside the MILP's total (issue 9.2).
 
     python benchmarks/bench_cpsat_split.py [--repeat 3] [--seeds 1] [--only NAME ..]
-                                           [--options JSON] [--out FILE]
+                                           [--options JSON] [--first-looks] [--out FILE]
 
 Per instance, medians over ``--repeat`` runs of the CP-SAT chain split as the solve runs it
 (:func:`searchopt.models.common.solve_exact`): look table, warm start (coupled plan), joint model,
@@ -11,7 +11,8 @@ rest (decoding and scoring the solutions). Deterministic time does not depend on
 load, so it compares CP-SAT settings on a shared machine; it is summed over ``--seeds`` seeds
 (CP-SAT's per-seed spread is up to 5x on some instances). The MILP's wall time (route branching)
 is measured in the same minutes for the ratio. Writes ``benchmarks/results/cpsat_split.json``
-with the machine and its load average.
+with the machine and its load average. ``--first-looks`` adds the J10 rows
+(:mod:`searchopt.models.cpsat_cuts`, off by default).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ OUT = ROOT / "benchmarks" / "results" / "cpsat_split.json"
 INST = ROOT / "models" / "instances"
 
 
-def split(pr: HorizonProblem, budget: Budget) -> dict[str, Any]:
+def split(pr: HorizonProblem, budget: Budget, first_looks: bool = False) -> dict[str, Any]:
     """One CP-SAT solve of ``pr``, phase by phase (the steps of ``solve_exact``)."""
     t = [time.perf_counter()]
     lt = build_looks(pr)
@@ -44,7 +45,7 @@ def split(pr: HorizonProblem, budget: Budget) -> dict[str, Any]:
     t.append(time.perf_counter())
     md = common.build_model(pr, lt)
     t.append(time.perf_counter())
-    backend = cpsat.CpsatBackend(md, budget, md.encode(start))
+    backend = cpsat.CpsatBackend(md, budget, md.encode(start), first_looks=first_looks)
     t.append(time.perf_counter())
     res = common.optimise(md, backend, budget, "cpsat", t[-1] - t[0], start)
     solves = backend.solves
@@ -72,6 +73,7 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=60.0)
     ap.add_argument("--only", nargs="*", default=None)
     ap.add_argument("--options", default="{}", help="CP-SAT options as JSON (Budget.options)")
+    ap.add_argument("--first-looks", action="store_true", help="add the J10 rows (cpsat_cuts)")
     ap.add_argument("--out", default=str(OUT))
     a = ap.parse_args()
     opts = json.loads(a.options)
@@ -85,13 +87,14 @@ def main() -> None:
         "repeat": a.repeat,
         "seeds": a.seeds,
         "options": opts,
+        "first_looks": a.first_looks,
     }
     for path in sorted(INST.glob("*.json")):
         if a.only and path.stem not in a.only:
             continue
         pr = HorizonProblem.load(path)
         runs = [
-            split(pr, Budget(time_limit=a.time_limit, seed=s, options=opts))
+            split(pr, Budget(time_limit=a.time_limit, seed=s, options=opts), a.first_looks)
             for s in range(a.seeds)
             for _ in range(a.repeat)
         ]

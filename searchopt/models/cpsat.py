@@ -26,7 +26,8 @@ from .. import interrupt
 from ..budget import Budget
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Event, Master, ModelData, Row, T, solve_exact
+from .common import Event, Master, ModelData, Row, T, U, solve_exact
+from .cpsat_cuts import FirstLooks, first_look_rows
 
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
@@ -73,21 +74,28 @@ class CpsatBackend:
     cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md):
     the variables and the decision strategy as compact proto text in one parse, the rows into
     the repeated fields. Variable j of :class:`~searchopt.models.common.ModelData` is proto
-    variable j.
+    variable j; with ``first_looks`` the J10 rows' f variables follow (:mod:`.cpsat_cuts`,
+    opt-in: slower in CP-SAT although its LP is tighter).
     """
 
-    def __init__(self, md: ModelData, budget: Budget, hint: Array | None = None) -> None:
+    def __init__(
+        self, md: ModelData, budget: Budget, hint: Array | None = None, first_looks: bool = False
+    ) -> None:
         self.md, self.budget = md, budget
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
         self.S = SCALE / (big if big > 0 else 1.0)
-        self.is_t = md.kind == T
-        ub = np.where(self.is_t, np.ceil(self.S * md.ub), md.ub).astype(np.int64)
+        # the J10 rows' variables f follow the joint model's (cpsat_cuts.py)
+        self.fl = first_look_rows(md) if first_looks else FirstLooks(0, [], [])
+        self.kind = np.concatenate([md.kind, np.full(self.fl.n_f, U)])
+        self.is_t = self.kind == T
+        ub = np.where(md.kind == T, np.ceil(self.S * md.ub), md.ub).astype(np.int64)
+        ub = np.concatenate([ub, np.ones(self.fl.n_f, np.int64)])
         # compact text (no blanks): CP-SAT's text parser takes half the time on it
         text = [f"variables{{domain:[0,{u}]}}" for u in ub.tolist()]
         text.append(self._strategy(hint))
         self.m.model_proto.merge_text_format("".join(text))
-        self.add_rows(md.rows)
+        self.add_rows(md.rows + self.fl.rows)
         self.err = 0.0
         self.events: list[Event] = []
         self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
@@ -123,7 +131,7 @@ class CpsatBackend:
     def values(self, response: cp_model.CpSolverResponse) -> Array:
         """The unscaled solution vector of a CP-SAT response."""
         v = np.fromiter(response.solution, np.float64)[: self.md.n]
-        v[self.is_t] /= self.S
+        v[self.is_t[: self.md.n]] /= self.S
         return v
 
     def add_rows(self, rows: list[Row]) -> None:
@@ -133,7 +141,7 @@ class CpsatBackend:
         (module docstring)."""
         if not rows:
             return
-        kind, cons = self.md.kind, self.m.model_proto.constraints
+        kind, cons = self.kind, self.m.model_proto.constraints
         ptr = np.concatenate([[0], np.cumsum([len(r[0]) for r in rows])]).tolist()
         is_t = (kind[np.array([r[0][0] for r in rows])] == T).tolist()
         var = np.concatenate([r[0] for r in rows]).tolist()
@@ -154,6 +162,7 @@ class CpsatBackend:
                 )
 
     def set_objective(self, c: Array) -> None:
+        c = np.concatenate([c, np.zeros(self.fl.n_f)])
         sc = np.where(self.is_t, c, self.S * c)
         ic = np.rint(sc)
         # x, z, y, u: the rounding of S c_j; each integer T_g can sit up to 1 below S t_g (the
@@ -174,8 +183,9 @@ class CpsatBackend:
         self.m.clear_hints()  # (a reference taken before a clear is detached from the model)
         hint = self.m.model_proto.solution_hint
         if start is not None:
+            start = np.concatenate([start, self.fl.fill(start)])
             hv = np.rint(np.where(self.is_t, start * self.S, start)).astype(np.int64)
-            hint.vars.extend(range(self.md.n))
+            hint.vars.extend(range(len(hv)))
             hint.values.extend(hv.tolist())
         sol = cp_model.CpSolver()
         p = sol.parameters
