@@ -182,6 +182,7 @@ class Belief:
 
     def __post_init__(self) -> None:
         self.centres = self.grid.centres()
+        self.centres.setflags(write=False)  # fixed: pruning's incidence memo knows them by identity
 
     @classmethod
     def from_scenario(cls, sc: Scenario, rng: np.random.Generator) -> Belief:

@@ -75,7 +75,9 @@ def pruning_mass(
     inc, bins = _cell_incidence(graph, cells, r_for)
     mass = np.zeros(graph.positions.shape[0])
     terms = np.zeros(graph.positions.shape[0])
-    mass[act], terms[act] = inc @ cell_w, bins.cell_terms
+    terms[act] = bins.cell_terms
+    if cell_w.any():  # else 0.0, the product's every sum (grid_mass = 0: no mass on the grid)
+        mass[act] = inc @ cell_w
     if len(parts):
         near = bins.pairs(parts)
         if near is None:  # a particle within rounding of some vertex's r_for
@@ -136,6 +138,10 @@ _INCIDENCE: weakref.WeakKeyDictionary[Graph, dict[Any, Any]] = weakref.WeakKeyDi
 def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[Any, _VertexBins]:
     """The CSR (vertex, cell) pairs within r_for (kd-tree test) and the vertices' bin table."""
     memo = _INCIDENCE.setdefault(graph, {})
+    last = memo.get("last")  # the belief's own read-only centres: no need to read them again
+    if last is not None and last[0] is cells and last[1] == r_for and not cells.flags.writeable:
+        hit: tuple[Any, _VertexBins] = last[2]
+        return hit
     key = (cells.tobytes(), r_for)
     if key not in memo:
         memo.clear()
@@ -148,6 +154,7 @@ def _cell_incidence(graph: Graph, cells: FloatArray, r_for: float) -> tuple[Any,
         bins = _VertexBins(graph.positions[act], r_for, np.diff(inc.indptr).astype(float))
         memo[key] = (inc, bins)
     out: tuple[Any, _VertexBins] = memo[key]
+    memo["last"] = (cells, r_for, out)
     return out
 
 
