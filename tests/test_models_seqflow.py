@@ -16,7 +16,7 @@ import pytest
 
 from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
-from searchopt.models import bruteforce, milp, routebb
+from searchopt.models import bruteforce, leafsolve, milp, routebb
 from searchopt.models.common import build_model
 from searchopt.models.seqflow import LeafFlow, _far_pairs
 
@@ -87,7 +87,7 @@ def test_long_gap_slew_rows_are_exercised() -> None:
 
 @pytest.mark.parametrize("seed", SLEW)
 def test_route_branching_with_the_flow_is_exact(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(routebb, "COMPACT_FIRST_S", 0.0)  # every leaf MIP goes to the flow
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)  # every leaf MIP goes to the flow
     pr = tiny(seed)
     best = bruteforce.solve(pr)
     res = milp.solve(pr, Budget(time_limit=60))
@@ -101,6 +101,6 @@ def test_route_branching_with_the_flow_is_exact(seed: int, monkeypatch: pytest.M
 def test_route_branching_reaches_the_flow(monkeypatch: pytest.MonkeyPatch) -> None:
     """The flow is used on these instances (some leaf of route branching has a fractional LP)
     once the compact MIP gets no time of its own."""
-    monkeypatch.setattr(routebb, "COMPACT_FIRST_S", 0.0)
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
     used = [milp.solve(tiny(s), Budget(time_limit=60)).info["flow_lps"] for s in SLEW]
     assert sum(int(u) for u in used) > 0  # type: ignore[call-overload]

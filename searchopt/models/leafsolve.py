@@ -1,0 +1,219 @@
+"""Route-fixed problems of route branching (models/README.md, "Route branching", "Sequence
+flow"): one route per agent fixed, the rest of the joint model J1-J9 solved as a MIP.
+
+Two models of the same problem: the compact one (the joint model with the z fixed, HiGHS MIP)
+and, under slew with constant P_D, the sequence flow (:mod:`searchopt.models.seqflow`), whose
+LP is much tighter (F1-F2 convexify each agent's slew). A leaf is solved by the compact MIP for
+:data:`COMPACT_FIRST_S`; if that does not close it, the flow LP (interior point) bounds it, and
+the flow MIP runs only if that bound does not prune against the incumbent.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import highspy
+import numpy as np
+import scipy.sparse as sp
+
+from .. import interrupt
+from ..budget import Budget, gap_tolerance
+from .common import ModelData, X, Z
+from .highsutil import configured, joint, limit, matrix, option, pass_model, run
+from .seqflow import LeafFlow
+
+Array = np.ndarray
+# the compact route-fixed MIP runs first for this long (s): small ones close in it (0.1 s on
+# small-2a-h2-slew-rate, where the flow takes 0.9 s), larger ones go to the sequence flow
+COMPACT_FIRST_S = 0.5
+# ... unless it has failed to close this many leaves of the solve, and more often than it closed
+# one (paper-4a-h3-slew-rate: 10 of 11 open after 0.5 s, exact-tried.md)
+COMPACT_GIVE_UP = 2
+
+
+@dataclass
+class Pending:
+    """A leaf whose flow LP is solved and whose flow MIP is still to run."""
+
+    combo: tuple[int, ...]
+    flow: LeafFlow
+    highs: highspy.Highs
+    const: float
+    bound: float
+
+
+class RouteFixed:
+    """The route-fixed problems of one joint model: ``c`` and the rows (with any OA cuts) follow
+    route branching's master; ``stats`` counts MIPs and flow LPs."""
+
+    def __init__(self, md: ModelData, budget: Budget, flow: bool, stats: dict[str, int]) -> None:
+        self.md, self.budget, self.flow, self.stats = md, budget, flow, stats
+        self.c = np.zeros(md.n)
+        self.a, self.lo, self.hi = matrix(md.rows, md.n)
+        self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
+        self.leaves = md.y0 - md.z0
+        self.zub = md.ub[md.z0 : md.y0].astype(float)
+        self.compact = [0, 0]  # compact-first MIPs that closed their leaf, that did not
+
+    def set_objective(self, c: Array) -> None:
+        self.c = c
+        if self.mip is not None:
+            self.mip.changeColsCost(self.md.n, np.arange(self.md.n, dtype=np.int32), c)
+
+    def add_rows(self, a: sp.csr_matrix, lo: Array, hi: Array) -> None:
+        if self.mip is not None:
+            self.mip.addRows(a.shape[0], lo, hi, a.nnz, a.indptr[:-1], a.indices, a.data)
+        self.a = sp.vstack([self.a, a]).tocsr()
+        self.lo, self.hi = np.r_[self.lo, lo], np.r_[self.hi, hi]
+
+    def feasible(self, v: Array) -> bool:
+        """v satisfies every row of the joint model (and the OA cuts so far) and its bounds."""
+        r = self.a @ v
+        return bool(
+            np.all(r >= self.lo - 1e-7)
+            and np.all(r <= self.hi + 1e-7)
+            and np.all(v >= -1e-9)
+            and np.all(v <= self.md.ub + 1e-9)
+        )
+
+    def zbounds(self, fix: tuple[int, ...]) -> tuple[Array, Array]:
+        """Bounds of the route variables z with the routes in ``fix`` (-1: free) fixed."""
+        la = self.md.leaf_agent
+        lo, hi = np.zeros(self.leaves), self.zub.copy()
+        for a, j in enumerate(fix):
+            if j >= 0:
+                hi[la == a] = 0.0
+                lo[j] = hi[j] = 1.0
+        return lo, hi
+
+    def _round(self, v: Array) -> Array:
+        out = v.copy()
+        ints = np.isin(self.md.kind, (X, Z))
+        out[ints] = np.round(out[ints])
+        return out
+
+    def compact_mip(
+        self, combo: tuple[int, ...], deadline: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of the compact route-fixed MIP of one route per agent."""
+        md = self.md
+        if self.mip is None:
+            self.mip = joint(md, True, self.budget)
+            for name, val in self.budget.options.items():
+                option(self.mip, name, val)
+            self.mip.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), self.c)
+            k = len(md.rows)  # rows added since (OA cuts) go in as well
+            if self.a.shape[0] > k:
+                a = self.a[k:]
+                self.mip.addRows(
+                    a.shape[0], self.lo[k:], self.hi[k:], a.nnz, a.indptr[:-1], a.indices, a.data
+                )
+        lo, hi = self.zbounds(combo)
+        idx = np.arange(md.z0, md.y0, dtype=np.int32)
+        self.mip.changeColsBounds(self.leaves, idx, lo, hi)
+        limit(self.mip, deadline, mip=True)
+        self.mip.setOptionValue("mip_rel_gap", rel_gap)
+        self.mip.setOptionValue("mip_abs_gap", abs_gap)
+        run(self.mip)
+        self.stats["mips"] += 1
+        st = self.mip.getModelStatus()
+        info = self.mip.getInfo()
+        if st == highspy.HighsModelStatus.kInfeasible:
+            return -math.inf, -math.inf, None
+        vals = None
+        if info.primal_solution_status == 2:  # feasible point
+            vals = self._round(np.asarray(self.mip.getSolution().col_value, float))
+        val = float(info.objective_function_value) if vals is not None else -math.inf
+        bnd = float(info.mip_dual_bound)
+        if not math.isfinite(bnd):
+            bnd = math.inf
+        return val, bnd, vals
+
+    def leaf(
+        self,
+        combo: tuple[int, ...],
+        deadline: float,
+        inc: float,
+        rel_gap: float,
+        abs_gap: float,
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of a route-fixed problem: the compact MIP, and under slew, if
+        it does not close (or is given up, :data:`COMPACT_GIVE_UP`), the sequence flow: its
+        LP, then its MIP unless the LP prunes against the incumbent ``inc``."""
+        val, bnd, vals = -math.inf, math.inf, None
+        ok, failed = self.compact
+        if not self.flow or not (failed >= COMPACT_GIVE_UP and failed > ok):
+            stop = min(deadline, time.perf_counter() + COMPACT_FIRST_S) if self.flow else deadline
+            val, bnd, vals = self.compact_mip(combo, stop, rel_gap, abs_gap)
+            top = max(inc, val)
+            # (an infinite bound, a MIP stopped before its root, is never within the tolerance)
+            closed = math.isfinite(bnd) and bnd <= top + gap_tolerance(bnd, rel_gap, abs_gap)
+            if not self.flow:
+                return val, bnd, vals
+            self.compact[0 if closed else 1] += 1
+            if closed:
+                return val, bnd, vals
+        if time.perf_counter() >= deadline or interrupt.requested():
+            return val, bnd, vals
+        b, pend = self.flow_lp(combo, deadline, max(inc, val), rel_gap, abs_gap)
+        if pend is None:
+            return val, min(bnd, b), vals
+        val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
+        if vals2 is not None and val2 > val:
+            val, vals = val2, vals2
+        return val, min(bnd, bnd2), vals
+
+    def flow_lp(
+        self, combo: tuple[int, ...], deadline: float, inc: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, Pending | None]:
+        """(bound, pending) of the sequence-flow LP of one route per agent (interior point:
+        dual simplex degenerates on the flow); pending None if the bound prunes against
+        ``inc`` or the LP did not finish (then the bound is infinite)."""
+        lf = LeafFlow(self.md, combo)
+        cost, const = lf.cost(self.c)
+        h = configured(self.budget, True)
+        h.setOptionValue("solver", "ipm")
+        pass_model(h, lf.rows, cost, np.ones(lf.n))
+        limit(h, deadline)
+        run(h)
+        self.stats["flow_lps"] += 1
+        if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+            return math.inf, None
+        b = float(h.getInfo().objective_function_value) + const
+        if b <= inc + gap_tolerance(b, rel_gap, abs_gap):
+            self.stats["flow_pruned"] += 1
+            return b, None
+        return b, Pending(combo, lf, h, const, b)
+
+    def flow_mip(
+        self, pend: Pending, deadline: float, rel_gap: float, abs_gap: float
+    ) -> tuple[float, float, Array | None]:
+        """(value, bound, values) of the flow MIP of a leaf whose flow LP is solved (its root
+        LP by interior point too); the bound is at most the LP's."""
+        h, lf = pend.highs, pend.flow
+        if time.perf_counter() >= deadline or interrupt.requested():
+            return -math.inf, pend.bound, None
+        h.setOptionValue("solver", "choose")
+        h.setOptionValue("mip_lp_solver", "ipm")
+        for name, val in self.budget.options.items():
+            option(h, name, val)
+        integral = (np.arange(lf.n) < lf.nx).astype(np.uint8)  # kInteger = 1 for x only
+        h.changeColsIntegrality(lf.n, np.arange(lf.n, dtype=np.int32), integral)
+        h.setOptionValue("mip_rel_gap", rel_gap)
+        h.setOptionValue("mip_abs_gap", abs_gap)
+        limit(h, deadline, mip=True)
+        run(h)
+        self.stats["mips"] += 1
+        info = h.getInfo()
+        vals = None
+        if info.primal_solution_status == 2:  # feasible point
+            vals = lf.values(np.asarray(h.getSolution().col_value, float)[: lf.nx])
+            if not self.feasible(vals):
+                vals = None
+        val = float(self.c @ vals) if vals is not None else -math.inf
+        bnd = float(info.mip_dual_bound) + pend.const
+        if not math.isfinite(bnd):
+            bnd = math.inf
+        return val, min(bnd, pend.bound), vals
