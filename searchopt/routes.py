@@ -121,8 +121,15 @@ def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple
 
 
 def _epochs_in(s: float, e: float, step: float) -> tuple[int, ...]:
+    """Epochs k in [ceil(s / step - eps), ceil(e / step - eps)) with k step < e."""
     first, last = math.ceil(s / step - EPOCH_EPS), math.ceil(e / step - EPOCH_EPS)
-    return tuple(k for k in range(first, last) if k * step < e)
+    if step <= 0:
+        return tuple(k for k in range(first, last) if k * step < e)
+    # k step rises with k (rounding is monotone), so the test keeps a prefix of the range:
+    # drop its tail instead of testing every k (an edge of G_k can hold tens of epochs)
+    while last > first and (last - 1) * step >= e:
+        last -= 1
+    return tuple(range(first, last))
 
 
 _EDGE_KM: dict[tuple[float, float, float, float], float] = {}

@@ -134,3 +134,18 @@ def test_route_tree_arrays_are_read_only_slices():
     tree = route_tree(BASE, AgentState((4.0, 5.0), (int(np.flatnonzero(BASE.active)[9]),)), 3, 1.1)
     for arr in [n.uav for n in tree.nodes] + [a for r in tree.routes for a in (r.uav, r.epochs)]:
         assert not arr.flags.writeable
+
+
+def test_epochs_in_is_the_filtered_range():
+    # the prefix shortcut against the test of every k, at exact multiples of the step too
+    from searchopt.routes import _epochs_in
+
+    rng = np.random.default_rng(8)
+    for _ in range(20000):
+        step = float(rng.choice([1.125, 0.7, 1e-3, 40.0, rng.uniform(1e-3, 50)]))
+        s = float(rng.uniform(0, 100)) if rng.random() < 0.7 else step * int(rng.integers(0, 90))
+        gap = float(rng.uniform(0, 60)) if rng.random() < 0.7 else step * int(rng.integers(0, 9))
+        e = s + gap
+        first = int(np.ceil(s / step - 1e-9))
+        last = int(np.ceil(e / step - 1e-9))
+        assert _epochs_in(s, e, step) == tuple(k for k in range(first, last) if k * step < e)
