@@ -39,8 +39,9 @@ BACKENDS: dict[str, Any] = {
     "milp-pyomo": milp.solve_with,
     "cpsat": cpsat.solve,
 }
-# route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs
-COUNTS = ("nodes", "lps", "mips", "flow_lps", "flow_pruned")
+# route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs (and
+# those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP)
+COUNTS = ("nodes", "lps", "mips", "flow_lps", "flow_pruned", "compact_skipped")
 
 
 def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) -> dict[str, Any]:

@@ -104,3 +104,21 @@ def test_route_branching_reaches_the_flow(monkeypatch: pytest.MonkeyPatch) -> No
     monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
     used = [milp.solve(tiny(s), Budget(time_limit=60)).info["flow_lps"] for s in SLEW]
     assert sum(int(u) for u in used) > 0  # type: ignore[call-overload]
+
+
+def test_compact_first_mip_given_up_stays_exact(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Once the compact-first MIP has failed to close COMPACT_GIVE_UP leaves of a solve (and
+    more often than it closed one) later leaves go straight to the flow: some tiny slew
+    instance skips it, and every one still ends at brute force's optimum."""
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)  # every compact MIP fails to close
+    monkeypatch.setattr(leafsolve, "COMPACT_GIVE_UP", 1)
+    skipped = 0
+    for seed in SLEW:
+        pr = tiny(seed)
+        best = bruteforce.solve(pr)
+        res = milp.solve(pr, Budget(time_limit=60))
+        assert res.status == "optimal"
+        assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
+        assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
+        skipped += int(res.info["compact_skipped"])  # type: ignore[call-overload]
+    assert skipped > 0

@@ -144,7 +144,9 @@ class RouteFixed:
         LP, then its MIP unless the LP prunes against the incumbent ``inc``."""
         val, bnd, vals = -math.inf, math.inf, None
         ok, failed = self.compact
-        if not self.flow or not (failed >= COMPACT_GIVE_UP and failed > ok):
+        if self.flow and failed >= COMPACT_GIVE_UP and failed > ok:
+            self.stats["compact_skipped"] += 1
+        else:
             stop = min(deadline, time.perf_counter() + COMPACT_FIRST_S) if self.flow else deadline
             val, bnd, vals = self.compact_mip(combo, stop, rel_gap, abs_gap)
             top = max(inc, val)

@@ -61,6 +61,7 @@ class RouteBranching:
             "mips": 0,
             "flow_lps": 0,
             "flow_pruned": 0,
+            "compact_skipped": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
