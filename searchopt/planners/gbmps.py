@@ -31,6 +31,7 @@ from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
 from . import kernels
+from .pathtasks import path_table
 from .schedule import assignment, assignment_applies, greedy_slots, improve, tree_greedy
 
 Array = np.ndarray
@@ -103,15 +104,18 @@ class ForScorer:
     """Decoupled (method 1): r(P) is the FOR(P) reward, eq (17), with P_D(P) the sensor's P_D.
 
     Only the chosen paths need tasks. ``tables`` says how they are built: "paths", one look
-    table per chosen path, after the path is chosen; "one", one table of every slot before
-    planning (the same tasks: :func:`build_looks` gives a node the same candidates and coverage
-    in either); "auto" (default), whichever :func:`one_table_cheaper` expects to be faster.
+    table per chosen path, after the path is chosen (:func:`.pathtasks.path_table`); "one",
+    one table of every slot before planning (the same tasks: a node gets the same candidates
+    and coverage in either); "auto" (default): "paths" when they are compiled, else whichever
+    :func:`one_table_cheaper` expects to be faster.
     """
 
     tables: str = "auto"
 
     def table(self, pr: HorizonProblem) -> LookTable | None:
-        if self.tables == "one" or (self.tables == "auto" and one_table_cheaper(pr)):
+        if self.tables == "one" or (
+            self.tables == "auto" and not kernels.AVAILABLE and one_table_cheaper(pr)
+        ):
             return build_looks(pr)
         return None
 
@@ -120,7 +124,8 @@ class ForScorer:
 
 
 # A build_looks call costs about as much as FIXED_SLOTS slots before its first slot (numpy's
-# per-call overhead: benchmarks/bench_decoupled_tables.py fits time = fixed + per-slot * slots)
+# per-call overhead: benchmarks/bench_decoupled_tables.py fits time = fixed + per-slot * slots,
+# with numba absent: the compiled path tables have no such fixed cost)
 FIXED_SLOTS = 65
 
 
@@ -186,7 +191,7 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
     for a in range(pr.n_agents):
         scores = sc.score(pr, a, u, full)
         r = _pick(pr, a, scores.rewards)
-        table = full if full is not None else build_looks(pr, {a: pr.routes(a)[r].nodes})
+        table = full if full is not None else path_table(pr, a, r)
         start = None if scores.starts is None else scores.starts[r]
         choice = best_schedule(table, a, table.route_slots(a, r), u, start=start)
         if kernels.AVAILABLE:

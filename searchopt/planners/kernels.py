@@ -29,3 +29,10 @@ def compiled() -> ModuleType:
     from . import _jit
 
     return _jit
+
+
+def compiled_tasks() -> ModuleType:
+    """The compiled task builder of one route (``path_tasks``): module :mod:`._jit_tasks`."""
+    from . import _jit_tasks
+
+    return _jit_tasks

@@ -1,0 +1,214 @@
+"""The sensor tasks of one route, compiled by numba (see :mod:`.pathtasks`, which calls it).
+
+Every test is the one :func:`searchopt.looks.build_looks` makes, on the same doubles in the same
+order, so the candidates, their order and their coverage are the same:
+
+* cells in a disc: ``GridSpec.cells_within`` (window of centres ``(i + 0.5) * d``, squared
+  offsets summed x then y, ``d2 <= (r + TOL)^2``, rows then columns);
+* cloud centres in the FOR: ``SensorModel.in_for``;
+* particles in a FOV: ``(p - q)_x^2 + (p - q)_y^2 <= (r + TOL)^2`` at the slot's epoch, live
+  particles only (the bin indices of looks.py only choose which pairs get that test; here a
+  local grid of buckets of side r_fov around the UAV does).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numba
+import numpy as np
+
+Array = np.ndarray
+
+
+def _compiled(f: Any) -> Any:
+    return numba.njit(cache=True)(f)
+
+
+@_compiled
+def _grow_i(a: Array, n: int) -> Array:
+    if n <= len(a):
+        return a
+    out = np.empty(max(n, 2 * len(a)), a.dtype)
+    out[: len(a)] = a
+    return out
+
+
+@_compiled
+def _grow_f(a: Array, n: int) -> Array:
+    if n <= len(a):
+        return a
+    out = np.empty((max(n, 2 * len(a)), 2), a.dtype)
+    out[: len(a)] = a
+    return out
+
+
+@_compiled
+def _disc_cells(
+    qx: float,
+    qy: float,
+    reach: float,
+    thr: float,
+    nx: int,
+    ny: int,
+    dx: float,
+    dy: float,
+    out: Array,
+) -> int:
+    """``GridSpec.cells_within`` of one point (reach = r + TOL, thr = (r + TOL)^2): the cells
+    into out[0:n], in its order; returns n."""
+    kx, ky = int(2 * reach / dx) + 2, int(2 * reach / dy) + 2
+    ix0 = int(np.ceil((qx - reach) / dx - 0.5))
+    iy0 = int(np.ceil((qy - reach) / dy - 0.5))
+    n = 0
+    for b in range(ky):
+        iy = iy0 + b
+        ey = (iy + 0.5) * dy - qy
+        for c in range(kx):
+            ix = ix0 + c
+            ex = (ix + 0.5) * dx - qx
+            if ex * ex + ey * ey <= thr and ix >= 0 and ix < nx and iy >= 0 and iy < ny:
+                out[n] = iy * nx + ix
+                n += 1
+    return n
+
+
+@_compiled
+def path_tasks(
+    uav: Array,
+    epoch: Array,
+    grid: Array,
+    radii: Array,
+    disc_ptr: Array,
+    disc: Array,
+    cc: Array,
+    px: Array,
+    py: Array,
+    n_part: int,
+    live: Array,
+    w: Array,
+) -> tuple[Array, Array, Array, Array, Array]:
+    """Candidates and coverage of the slots (uav, epoch) of one route (build_looks, 2.4).
+
+    grid = (nx, ny, dx, dy); radii = (r_for + TOL, (r_for + TOL)^2, r_fov + TOL,
+    (r_fov + TOL)^2) as looks.py computes them; disc_ptr, disc: the cells within r_fov of each
+    cell centre; cc: cloud centres (epoch, track, 2); px, py: particle positions flat by
+    (epoch, particle); live: the particles of positive weight, ascending; w: element weights.
+    Returns (slot_ptr, aims, cand_cell (-1: a cloud centre), cov_ptr, cov_el); a task covering
+    no weight is dropped.
+
+    The particles a cell-centre aim covers are found from the particles' side: each live
+    particle near the UAV tests the few cell centres of the window about it, so that the work
+    is one pass over the nearby particles per slot, not one per aim.
+    """
+    nx, ny, dx, dy = int(grid[0]), int(grid[1]), grid[2], grid[3]
+    reach_for, thr_for, reach_fov, thr_fov = radii[0], radii[1], radii[2], radii[3]
+    n_cells = nx * ny
+    big = reach_for + reach_fov + 1e-6  # a particle a task of this slot can cover is this close
+    slot_ptr = np.zeros(len(epoch) + 1, np.int64)
+    aims = np.empty((256, 2))
+    cand_cell = np.empty(256, np.int64)
+    cov_ptr = np.zeros(257, np.int64)
+    cov_el = np.empty(4096, np.int64)
+    fcells = np.empty(64 + 4 * int((reach_for / dx + 2) * (reach_for / dy + 2)), np.int64)
+    cells = np.empty(64 + 4 * int((reach_fov / dx + 2) * (reach_fov / dy + 2)), np.int64)
+    at_cell = np.full(n_cells, -1, np.int64)  # FOR cell -> its index among the slot's aims
+    near = np.empty(len(live), np.int64)
+    window = (int(2 * reach_fov / dx) + 2) * (int(2 * reach_fov / dy) + 2)  # cells per particle
+    pair_k = np.empty(1024, np.int64)
+    pair_j = np.empty(1024, np.int64)
+    n_c, n_el = 0, 0
+    for s in range(len(epoch)):
+        ux, uy = uav[s, 0], uav[s, 1]
+        base = epoch[s] * n_part
+        n_f = _disc_cells(ux, uy, reach_for, thr_for, nx, ny, dx, dy, fcells)
+        for k in range(n_f):
+            at_cell[fcells[k]] = k
+        m = 0  # the live particles within reach of the slot, ascending
+        for j in live:
+            ex, ey = px[base + j] - ux, py[base + j] - uy
+            if ex * ex + ey * ey <= big * big:
+                near[m] = j
+                m += 1
+        # (aim, particle) pairs of the cell-centre aims, particle by particle
+        n_pair = 0
+        cnt = np.zeros(n_f + 1, np.int64)
+        pair_k = _grow_i(pair_k, m * window)
+        pair_j = _grow_i(pair_j, m * window)
+        for i in range(m):
+            j = near[i]
+            qx, qy = px[base + j], py[base + j]
+            # the columns and rows whose centres can lie within reach (a hair wider: the
+            # exact test below decides)
+            x0 = max(int(np.ceil((qx - reach_fov) / dx - 0.5 - 1e-9)), 0)
+            x1 = min(int(np.floor((qx + reach_fov) / dx - 0.5 + 1e-9)), nx - 1)
+            y0 = max(int(np.ceil((qy - reach_fov) / dy - 0.5 - 1e-9)), 0)
+            y1 = min(int(np.floor((qy + reach_fov) / dy - 0.5 + 1e-9)), ny - 1)
+            for iy in range(y0, y1 + 1):
+                for ix in range(x0, x1 + 1):
+                    k = at_cell[iy * nx + ix]
+                    if k < 0:
+                        continue
+                    ex, ey = qx - (ix + 0.5) * dx, qy - (iy + 0.5) * dy
+                    if ex * ex + ey * ey <= thr_fov:
+                        pair_k[n_pair] = k
+                        pair_j[n_pair] = j
+                        n_pair += 1
+                        cnt[k + 1] += 1
+        for k in range(n_f):
+            cnt[k + 1] += cnt[k]
+        by_aim = np.empty(n_pair, np.int64)  # the pairs by aim, particles ascending in each
+        fill = cnt[:-1].copy()
+        for i in range(n_pair):
+            by_aim[fill[pair_k[i]]] = pair_j[i]
+            fill[pair_k[i]] += 1
+        for k in range(n_f):
+            at_cell[fcells[k]] = -1
+        # candidates: the cells in the FOR (cells_within's order), then the cloud centres
+        n_t = cc.shape[1]
+        for k in range(n_f + n_t):
+            if k < n_f:
+                cell = fcells[k]
+                qx, qy = ((cell % nx) + 0.5) * dx, ((cell // nx) + 0.5) * dy
+                lo, hi = disc_ptr[cell], disc_ptr[cell + 1]
+                n_cov = hi - lo
+                cells[:n_cov] = disc[lo:hi]
+                p0, n_p = cnt[k], cnt[k + 1] - cnt[k]
+                found = by_aim[p0 : p0 + n_p]
+            else:
+                cell = -1
+                qx, qy = cc[epoch[s], k - n_f, 0], cc[epoch[s], k - n_f, 1]
+                ex, ey = qx - ux, qy - uy
+                if not ex * ex + ey * ey <= thr_for:
+                    continue
+                n_cov = _disc_cells(qx, qy, reach_fov, thr_fov, nx, ny, dx, dy, cells)
+                found = np.empty(m, np.int64)
+                n_p = 0
+                for i in range(m):
+                    j = near[i]
+                    ex, ey = px[base + j] - qx, py[base + j] - qy
+                    if ex * ex + ey * ey <= thr_fov:
+                        found[n_p] = j
+                        n_p += 1
+            weight = False
+            for i in range(n_cov):
+                weight |= w[cells[i]] > 0
+            for i in range(n_p):
+                weight |= w[n_cells + found[i]] > 0
+            if not weight:  # covers no weight: it can only tie with staying idle
+                continue
+            aims = _grow_f(aims, n_c + 1)
+            cand_cell = _grow_i(cand_cell, n_c + 1)
+            cov_ptr = _grow_i(cov_ptr, n_c + 2)
+            cov_el = _grow_i(cov_el, n_el + n_cov + n_p)
+            aims[n_c, 0], aims[n_c, 1] = qx, qy
+            cand_cell[n_c] = cell
+            cov_el[n_el : n_el + n_cov] = cells[:n_cov]  # rows then columns: ascending
+            for i in range(n_p):
+                cov_el[n_el + n_cov + i] = n_cells + found[i]
+            n_el += n_cov + n_p
+            n_c += 1
+            cov_ptr[n_c] = n_el
+        slot_ptr[s + 1] = n_c
+    out = (aims[:n_c].copy(), cand_cell[:n_c].copy(), cov_ptr[: n_c + 1].copy())
+    return slot_ptr, out[0], out[1], out[2], cov_el[:n_el].copy()

@@ -1,0 +1,100 @@
+"""The sensor tasks of one chosen path (decoupled GBMPS, 3.1 step 5), as a LookTable.
+
+The decoupled planner scores paths by FOR(P) (eq 17) and needs tasks only on the path it
+chooses. :func:`path_table` builds them with the compiled loops of :mod:`._jit_tasks` when
+numba is installed: the same candidates, order, coverage and P_D as
+``build_looks(pr, {a: route.nodes})`` (tests/test_pathtasks.py compares both on random and
+paper problems), at a few tens of microseconds instead of build_looks' fixed cost of about
+half a millisecond per call. Without numba it is that build_looks call.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..looks import LookTable, _cached, _cell_discs, _columns, build_looks
+from ..problem import HorizonProblem
+from ..sensor import TOL
+from . import kernels
+
+Array = np.ndarray
+
+
+def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
+    """The look table of route r of agent a alone (the other nodes get no slots)."""
+    if not kernels.AVAILABLE:
+        return build_looks(pr, {a: pr.routes(a)[r].nodes})
+    fixed = _cached(pr, "path-tasks", lambda: _per_problem(pr))
+    tree = pr.nodes(a)
+    nodes = sorted(pr.routes(a)[r].nodes)  # build_looks numbers slots in node order
+    sizes = [len(tree[n].epochs) for n in nodes]
+    epoch = np.array([e for n in nodes for e in tree[n].epochs], np.int64)
+    uav = np.concatenate(
+        [np.zeros((0, 2))]
+        + [
+            np.asarray(tree[n].uav[:k], float).reshape(-1, 2)
+            for n, k in zip(nodes, sizes, strict=True)
+        ]
+    )
+    slot_ptr, aims, _, cov_ptr, cov_el = kernels.compiled_tasks().path_tasks(
+        uav, epoch, *fixed[:-1]
+    )
+    cand_slot = np.repeat(np.arange(len(epoch)), np.diff(slot_ptr))
+    pd = np.asarray(pr.sensor.p_d(uav[cand_slot], aims), float)
+    ids = np.arange(len(epoch))
+    ids.setflags(write=False)
+    node_slots = list(fixed[-1])
+    own = list(node_slots[a])
+    at = np.cumsum([0, *sizes]).tolist()
+    for i, n in enumerate(nodes):
+        own[n] = ids[at[i] : at[i + 1]]
+    node_slots[a] = tuple(own)
+    slot_node = np.repeat(np.asarray(nodes, int), sizes)
+    return LookTable(
+        pr,
+        np.full(len(epoch), a),
+        slot_node,
+        epoch,
+        uav,
+        slot_ptr,
+        aims,
+        pd,
+        cov_ptr,
+        cov_el,
+        pr.weights,
+        tuple(node_slots),
+    )
+
+
+def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
+    """The kernel's arguments that do not depend on the path, and every node without slots."""
+    if pr.required_epochs > pr.n_epochs:
+        raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
+    g, s = pr.grid, pr.sensor
+    disc_ptr, disc = _cell_discs(g, s.r_fov)
+    px, py = _cached(pr, "part-xy", lambda: _columns(pr.part_pos))
+    radii = np.array([s.r_for + TOL, _thr(s.r_for), s.r_fov + TOL, _thr(s.r_fov)])
+    grid = np.array([g.nx, g.ny, g.dx, g.dy], float)
+    live = np.flatnonzero(pr.part_w > 0)
+    empty = np.zeros(0, int)
+    none = tuple(tuple(empty for _ in pr.nodes(b)) for b in range(pr.n_agents))
+    return (
+        grid,
+        radii,
+        disc_ptr,
+        disc,
+        pr.cloud_centres,
+        px,
+        py,
+        pr.part_pos.shape[1],
+        live,
+        pr.weights,
+        none,
+    )
+
+
+def _thr(r: float) -> float:
+    """(r + TOL)^2 exactly as :func:`searchopt.sensor.within` computes it."""
+    return float((np.asarray(r) + TOL) ** 2)
