@@ -1,5 +1,5 @@
-"""Decoupled GBMPS builds its chosen paths' tasks from one table or from a table per path: the
-same plans either way, and the cost model that picks one."""
+"""Decoupled GBMPS builds its chosen paths' tasks from one table or from a table per path,
+compiled or with numpy: the same plans every way, and the cost model that picks one."""
 
 from __future__ import annotations
 
@@ -24,8 +24,9 @@ def test_one_table_and_path_tables_give_one_plan(seed, objective, slew):
         n_fixed=seed % 2,
         falloff=0.3 * (seed % 3 == 2),
     )
-    plans = [plan_gbmps(pr, ForScorer(t)) for t in ("paths", "one", "auto")]
-    assert plans[0] == plans[1] == plans[2]
+    scorers = [ForScorer(t, c) for t in ("paths", "one", "auto") for c in (True, False)]
+    plans = [plan_gbmps(pr, sc) for sc in scorers]  # compiled and numpy paths, one table
+    assert all(p == plans[0] for p in plans[1:])
     # something was scheduled: the comparison is not vacuous
     assert any(x is not None for ap in plans[0].agents for x in ap.aims)
 

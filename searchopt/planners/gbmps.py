@@ -38,12 +38,18 @@ Array = np.ndarray
 
 
 def best_schedule(
-    lt: LookTable, a: int, slots: Array, u: Array, start: Array | None = None
+    lt: LookTable,
+    a: int,
+    slots: Array,
+    u: Array,
+    start: Array | None = None,
+    compiled: bool = False,
 ) -> Array:
-    """The final schedule on one route: exact assignment where it applies, else greedy + ascent."""
+    """The final schedule on one route: exact assignment where it applies, else greedy + ascent
+    (``compiled``: by :mod:`.kernels` where numba is there and there is no slew limit)."""
     if len(slots) and assignment_applies(lt, slots):
         return assignment(lt, slots, u)[1]
-    if kernels.AVAILABLE and lt.problem.sensor.slew_km is None:  # the same loops, compiled
+    if compiled and kernels.AVAILABLE and lt.problem.sensor.slew_km is None:
         sl = np.asarray(slots, np.int64)
         lo, hi = lt.slot_ptr[sl], lt.slot_ptr[sl + 1]
         arrays = (lo, hi, lt.cov_ptr, lt.cov_el, lt.cand_pd, lt.cand_miss)
@@ -91,7 +97,9 @@ class PathScorer(Protocol):
     """How GBMPS scores an agent's candidate paths (3.1 step 5), given the remaining mass u.
 
     ``table`` builds the look table shared by all agents before planning (None: the planner
-    builds the tasks of each chosen path only); ``score`` returns r(P) for every route.
+    builds the tasks of each chosen path only); ``score`` returns r(P) for every route. A
+    scorer may also set ``compiled`` True: then the planner's per-path loops (tasks, final
+    schedule, update 12) run compiled (:mod:`.kernels`) where numba is installed.
     """
 
     def table(self, pr: HorizonProblem) -> LookTable | None: ...
@@ -111,11 +119,11 @@ class ForScorer:
     """
 
     tables: str = "auto"
+    compiled: bool = True
 
     def table(self, pr: HorizonProblem) -> LookTable | None:
-        if self.tables == "one" or (
-            self.tables == "auto" and not kernels.AVAILABLE and one_table_cheaper(pr)
-        ):
+        fast = self.compiled and kernels.AVAILABLE
+        if self.tables == "one" or (self.tables == "auto" and not fast and one_table_cheaper(pr)):
             return build_looks(pr)
         return None
 
@@ -141,7 +149,13 @@ def one_table_cheaper(pr: HorizonProblem) -> bool:
 
 
 class ScheduleScorer:
-    """Coupled (method 2): r(P) is the reward (16) of a greedy schedule optimised on every path."""
+    """Coupled (method 2): r(P) is the reward (16) of a greedy schedule optimised on every path.
+
+    Not compiled: its time is in tree_greedy over every path, and its plan is the exact
+    backends' warm start, so that a solve never waits on numba's import and first compile.
+    """
+
+    compiled = False
 
     def table(self, pr: HorizonProblem) -> LookTable | None:
         return build_looks(pr)
@@ -188,13 +202,19 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
     full = sc.table(pr) if lt is None else lt
     u = pr.weights.copy()
     agents = []
+    fast = bool(getattr(sc, "compiled", False)) and kernels.AVAILABLE
     for a in range(pr.n_agents):
         scores = sc.score(pr, a, u, full)
         r = _pick(pr, a, scores.rewards)
-        table = full if full is not None else path_table(pr, a, r)
+        if full is not None:
+            table = full
+        elif fast:
+            table = path_table(pr, a, r)
+        else:
+            table = build_looks(pr, {a: pr.routes(a)[r].nodes})
         start = None if scores.starts is None else scores.starts[r]
-        choice = best_schedule(table, a, table.route_slots(a, r), u, start=start)
-        if kernels.AVAILABLE:
+        choice = best_schedule(table, a, table.route_slots(a, r), u, start, fast)
+        if fast:
             kernels.compiled().apply_all(
                 u, np.asarray(choice, np.int64), table.cov_ptr, table.cov_el, table.cand_miss
             )
