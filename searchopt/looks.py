@@ -127,21 +127,7 @@ def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
     (agents leaving one base) is tested once; its cells, which depend on its end points only,
     are kept from one problem to the next (:func:`_segment_cells`).
     """
-    pos = pr.graph.positions
-    seg_id: dict[tuple[float, ...], int] = {}  # segment end points -> segment
-    occ: list[tuple[int, int]] = []  # (global node id, segment) of every flown segment
-    first = [0]  # global id of each agent's node 0
-    for a in range(pr.n_agents):
-        ag = pr.agents[a]
-        root = [tuple(map(float, ag.position))] + [tuple(pos[v].tolist()) for v in ag.committed]
-        for p, q in zip(root[:-1], root[1:], strict=True):
-            occ.append((first[-1], seg_id.setdefault((*p, *q), len(seg_id))))
-        for n, node in enumerate(pr.nodes(a)[1:], start=1):
-            prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
-            key = (*pos[prev].tolist(), *pos[node.prefix[-1]].tolist())
-            occ.append((first[-1] + n, seg_id.setdefault(key, len(seg_id))))
-        first.append(first[-1] + len(pr.nodes(a)))
-    keys = list(seg_id)
+    keys, occ, first = flown_segments(pr)
     cells = _segment_cells(pr, keys)
     parts = [np.zeros(0, int)] * len(keys)
     live = np.flatnonzero(pr.part_w > 0)
@@ -157,6 +143,29 @@ def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
         out[g].append(elems[u])
     nodes = [np.unique(np.concatenate(x)) if len(x) > 1 else x[0] for x in out]
     return tuple(tuple(nodes[first[a] : first[a + 1]]) for a in range(pr.n_agents))
+
+
+def flown_segments(
+    pr: HorizonProblem,
+) -> tuple[list[tuple[float, ...]], list[tuple[int, int]], list[int]]:
+    """The distinct flown segments (end points x0, y0, x1, y1) of all route-tree nodes of all
+    agents, the (global node id, segment) pairs, and each agent's first global node id (the
+    last entry: the node count). Node 0 of an agent flies its committed stretch."""
+    pos = pr.graph.positions
+    seg_id: dict[tuple[float, ...], int] = {}  # segment end points -> segment
+    occ: list[tuple[int, int]] = []  # (global node id, segment) of every flown segment
+    first = [0]  # global id of each agent's node 0
+    for a in range(pr.n_agents):
+        ag = pr.agents[a]
+        root = [tuple(map(float, ag.position))] + [tuple(pos[v].tolist()) for v in ag.committed]
+        for p, q in zip(root[:-1], root[1:], strict=True):
+            occ.append((first[-1], seg_id.setdefault((*p, *q), len(seg_id))))
+        for n, node in enumerate(pr.nodes(a)[1:], start=1):
+            prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
+            key = (*pos[prev].tolist(), *pos[node.prefix[-1]].tolist())
+            occ.append((first[-1] + n, seg_id.setdefault(key, len(seg_id))))
+        first.append(first[-1] + len(pr.nodes(a)))
+    return list(seg_id), occ, first
 
 
 def _pieces(ends: Array, r: float) -> tuple[Array, Array, Array, Array, Array]:

@@ -17,33 +17,61 @@ def _compiled(f: Any) -> Any:
 
 
 @_compiled
-def _pairwise(u: Array, el: Array, lo: int, n: int) -> float:
-    """numpy's pairwise sum of u[el[lo]], ..., u[el[lo + n - 1]]."""
+def _block(u: Array, el: Array, lo: int, n: int) -> float:
+    """numpy's pairwise sum of u[el[lo]], ..., u[el[lo + n - 1]] for n <= 128."""
     if n < 8:
         res = 0.0
         for i in range(lo, lo + n):
             res += u[el[i]]
         return res
+    r0, r1, r2, r3 = u[el[lo]], u[el[lo + 1]], u[el[lo + 2]], u[el[lo + 3]]
+    r4, r5, r6, r7 = u[el[lo + 4]], u[el[lo + 5]], u[el[lo + 6]], u[el[lo + 7]]
+    m = n - n % 8
+    for i in range(lo + 8, lo + m, 8):
+        r0 += u[el[i]]
+        r1 += u[el[i + 1]]
+        r2 += u[el[i + 2]]
+        r3 += u[el[i + 3]]
+        r4 += u[el[i + 4]]
+        r5 += u[el[i + 5]]
+        r6 += u[el[i + 6]]
+        r7 += u[el[i + 7]]
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    for i in range(lo + m, lo + n):
+        res += u[el[i]]
+    return res
+
+
+@_compiled
+def _pairwise(u: Array, el: Array, lo: int, n: int) -> float:
+    """numpy's pairwise sum of u[el[lo]], ..., u[el[lo + n - 1]]: blocks of at most 128, above
+    that the sum of the halves (the first a multiple of 8). The halving runs on an explicit
+    stack, not by recursion (numba's disk cache loads recursive functions badly)."""
     if n <= 128:
-        r0, r1, r2, r3 = u[el[lo]], u[el[lo + 1]], u[el[lo + 2]], u[el[lo + 3]]
-        r4, r5, r6, r7 = u[el[lo + 4]], u[el[lo + 5]], u[el[lo + 6]], u[el[lo + 7]]
-        m = n - n % 8
-        for i in range(lo + 8, lo + m, 8):
-            r0 += u[el[i]]
-            r1 += u[el[i + 1]]
-            r2 += u[el[i + 2]]
-            r3 += u[el[i + 3]]
-            r4 += u[el[i + 4]]
-            r5 += u[el[i + 5]]
-            r6 += u[el[i + 6]]
-            r7 += u[el[i + 7]]
-        res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
-        for i in range(lo + m, lo + n):
-            res += u[el[i]]
-        return res
-    n2 = n // 2
-    n2 -= n2 % 8
-    return _pairwise(u, el, lo, n2) + _pairwise(u, el, lo + n2, n - n2)
+        return _block(u, el, lo, n)
+    f_lo = np.empty(64, np.int64)  # frames (lo, n, combine?); depth ~ 2 log2(n / 128) + 1
+    f_n = np.empty(64, np.int64)
+    f_c = np.empty(64, np.bool_)
+    vals = np.empty(64)
+    f_lo[0], f_n[0], f_c[0] = lo, n, False
+    top, nv = 1, 0
+    while top:
+        top -= 1
+        a, k, combine = f_lo[top], f_n[top], f_c[top]
+        if combine:  # both halves are done: left + right
+            nv -= 1
+            vals[nv - 1] = vals[nv - 1] + vals[nv]
+        elif k <= 128:
+            vals[nv] = _block(u, el, a, k)
+            nv += 1
+        else:
+            k2 = k // 2
+            k2 -= k2 % 8
+            f_lo[top], f_n[top], f_c[top] = a, k, True
+            f_lo[top + 1], f_n[top + 1], f_c[top + 1] = a + k2, k - k2, False
+            f_lo[top + 2], f_n[top + 2], f_c[top + 2] = a, k2, False
+            top += 3
+    return vals[0]
 
 
 @_compiled
@@ -140,3 +168,41 @@ def improve(
         if not changed:
             break
     return choice
+
+
+@_compiled
+def route_rewards(
+    route_ptr: Array,
+    route_seg: Array,
+    cell_ptr: Array,
+    cell_el: Array,
+    part_ptr: Array,
+    part_el: Array,
+    u: Array,
+    p: float,
+) -> Array:
+    """FOR(P) reward (17) of each route: p * sum of u over the distinct elements of its
+    segments (route r: route_seg[route_ptr[r]:route_ptr[r + 1]]), summed ascending as
+    ``u[mark].sum()``."""
+    n_r = len(route_ptr) - 1
+    out = np.empty(n_r)
+    mark = np.zeros(len(u), np.bool_)
+    el = np.empty(len(u), np.int64)
+    for r in range(n_r):
+        lo_el, hi_el = len(u), 0
+        for t in range(route_ptr[r], route_ptr[r + 1]):
+            s = route_seg[t]
+            for i in range(cell_ptr[s], cell_ptr[s + 1]):
+                mark[cell_el[i]] = True
+                lo_el, hi_el = min(lo_el, cell_el[i]), max(hi_el, cell_el[i] + 1)
+            for i in range(part_ptr[s], part_ptr[s + 1]):
+                mark[part_el[i]] = True
+                lo_el, hi_el = min(lo_el, part_el[i]), max(hi_el, part_el[i] + 1)
+        n = 0
+        for e in range(lo_el, hi_el):
+            if mark[e]:
+                el[n] = e
+                n += 1
+                mark[e] = False
+        out[r] = p * _pairwise(u, el, 0, n)
+    return out

@@ -31,6 +31,7 @@ from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
 from . import kernels
+from .forpath import for_rewards
 from .pathtasks import path_table
 from .schedule import assignment, assignment_applies, greedy_slots, improve, tree_greedy
 
@@ -128,7 +129,8 @@ class ForScorer:
         return None
 
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
-        return PathScores(for_scores(pr, a, u, own=path_rate(pr)))
+        f = for_rewards if self.compiled and kernels.AVAILABLE else for_scores
+        return PathScores(f(pr, a, u, own=path_rate(pr)))
 
 
 # A build_looks call costs about as much as FIXED_SLOTS slots before its first slot (numpy's

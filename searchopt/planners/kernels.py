@@ -25,7 +25,7 @@ AVAILABLE = find_spec("numba") is not None
 
 
 def compiled() -> ModuleType:
-    """The compiled loops (``greedy``, ``improve``, ``apply_all``): module :mod:`._jit`."""
+    """The compiled loops (greedy, improve, apply_all, route_rewards): module :mod:`._jit`."""
     from . import _jit
 
     return _jit
@@ -36,3 +36,10 @@ def compiled_tasks() -> ModuleType:
     from . import _jit_tasks
 
     return _jit_tasks
+
+
+def compiled_for() -> ModuleType:
+    """The compiled FOR(P) element sets (``segment_particles``): :mod:`._jit_for`."""
+    from . import _jit_for
+
+    return _jit_for

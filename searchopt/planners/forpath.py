@@ -1,0 +1,75 @@
+"""FOR(P) rewards of all routes of an agent (eq 17) from compiled loops, for decoupled GBMPS.
+
+The decoupled planner compares every candidate path by its FOR(P) reward: P_D times the
+remaining mass u inside the union of FOR discs along the route (2.5, on the positions of
+epoch 0). ``gbmps.for_scores`` gets it from :func:`searchopt.looks.for_elements` (one numpy
+join of all nodes); :func:`for_rewards` gives the same doubles from :mod:`._jit_for`: per
+problem the particles inside FOR(P) of every flown segment (the cells are the segment cache of
+looks.py, geometry only), per agent one pass over its routes (tests/test_forpath.py checks
+both on random and paper problems).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..looks import _cached, _segment_cells, flown_segments
+from ..problem import HorizonProblem
+from ..sensor import TOL
+from . import kernels
+
+Array = np.ndarray
+
+
+def for_rewards(pr: HorizonProblem, a: int, u: Array, own: bool = False) -> Array:
+    """FOR(P) reward (17) of every route of agent a, conditioned on the mass u (``own``: of the
+    new path's edges only, eq 18 as written): ``gbmps.for_scores``, compiled."""
+    seg = _cached(pr, "for-compiled", lambda: _segments(pr))
+    route_ptr, route_seg = _cached(pr, f"for-routes-{a}-{int(own)}", lambda: _routes(pr, a, own))
+    out: Array = kernels.compiled().route_rewards(
+        route_ptr, route_seg, *seg[1:], np.ascontiguousarray(u, float), pr.sensor.p_detect
+    )
+    return out
+
+
+def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
+    """(node -> segments CSR, cells CSR, particles CSR) of every flown segment."""
+    keys, occ, first = flown_segments(pr)
+    cells = _segment_cells(pr, keys)
+    cell_ptr = np.cumsum([0] + [len(c) for c in cells]).astype(np.int64)
+    cell_el = np.concatenate([np.zeros(0, np.int64), *cells]).astype(np.int64)
+    live = np.flatnonzero(pr.part_w > 0)
+    if not pr.n_epochs:
+        live = live[:0]
+    x0 = pr.part_pos[0, live] if pr.n_epochs else np.zeros((0, 2))
+    r = pr.sensor.r_for
+    part_ptr, part_el = kernels.compiled_for().segment_particles(
+        np.array(keys, float).reshape(-1, 4),
+        r,
+        float((np.asarray(r) + TOL) ** 2),
+        np.ascontiguousarray(x0[:, 0]),
+        np.ascontiguousarray(x0[:, 1]),
+        (pr.n_cells + live).astype(np.int64),
+    )
+    g = np.array([o[0] for o in occ], np.int64)
+    s = np.array([o[1] for o in occ], np.int64)
+    order = np.argsort(g, kind="stable")
+    node_ptr = np.searchsorted(g[order], np.arange(first[-1] + 1))
+    return (node_ptr, s[order], first), cell_ptr, cell_el, part_ptr, part_el
+
+
+def _routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
+    """route -> the segments of its nodes (from the second with ``own``), CSR."""
+    (node_ptr, node_seg, first), *_ = _cached(pr, "for-compiled", lambda: _segments(pr))
+    segs = [
+        [
+            int(s)
+            for n in route.nodes[int(own) :]
+            for s in node_seg[node_ptr[first[a] + n] : node_ptr[first[a] + n + 1]]
+        ]
+        for route in pr.routes(a)
+    ]
+    ptr = np.cumsum([0] + [len(x) for x in segs]).astype(np.int64)
+    return ptr, np.array([s for x in segs for s in x], np.int64)

@@ -1,0 +1,78 @@
+"""The compiled FOR(P) rewards against gbmps.for_scores (numpy): the same doubles."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from searchopt.config import load_scenario
+from searchopt.planners import kernels
+from searchopt.planners.forpath import for_rewards
+from searchopt.planners.gbmps import for_scores
+from searchopt.resources import scenario_path
+from searchopt.simulation import Simulator
+from searchopt.world import snapshot
+
+from .helpers import make_problem
+
+pytestmark = pytest.mark.skipif(not kernels.AVAILABLE, reason="numba is not installed")
+
+
+def _check(pr, rng):
+    for a in range(pr.n_agents):
+        for own in (False, True):
+            u = pr.weights * rng.uniform(0.1, 1.0, len(pr.weights))
+            want = for_scores(pr, a, u, own)
+            np.testing.assert_array_equal(for_rewards(pr, a, u, own), want)  # exactly
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_for_rewards_are_for_scores(seed):
+    pr = make_problem(
+        seed,
+        n_agents=3,
+        n_particles=15 + 10 * (seed % 4),
+        scale=1.0 + 0.5 * (seed % 3),
+        horizon=2 + seed % 2,
+        n_weighted_cells=None if seed % 3 else 2,
+    )
+    if seed % 4 == 3:  # particles anywhere
+        rng = np.random.default_rng(seed)
+        pr = replace(pr, part_pos=rng.random(pr.part_pos.shape) * [pr.grid.width, 4.0])
+    if seed == 6:  # no live particle: cells only
+        pr = replace(pr, part_w=np.zeros_like(pr.part_w))
+    _check(pr, np.random.default_rng(seed))
+
+
+def test_for_rewards_on_paper_snapshots():
+    sim = Simulator(load_scenario(scenario_path("paper")), planner="coupled", agents=4, seed=2)
+    rng = np.random.default_rng(0)
+    for k in range(25):
+        if k % 8 == 0:
+            _check(snapshot(sim.world, fixed=False), rng)
+        sim.step()
+
+
+def test_for_rewards_by_hand():
+    # one particle of weight 1, no cell weight: the route's reward is P_D when the particle is
+    # within r_for = 3 km of its flown curve at epoch 0, else 0
+    pr = make_problem(0, n_agents=1, n_particles=1, scale=2.0, n_weighted_cells=0)
+    pos = np.broadcast_to([4.0, 4.5], pr.part_pos.shape).copy()
+    pr = replace(pr, part_pos=pos, part_w=np.ones(1))
+    got = for_rewards(pr, 0, pr.weights.copy())
+    xy = pr.graph.positions
+    for r, route in enumerate(pr.routes(0)):
+        pts = [np.asarray(pr.agents[0].position, float)] + [xy[v] for v in route.path]
+        d = min(
+            _seg_dist(np.array([4.0, 4.5]), p, q) for p, q in zip(pts[:-1], pts[1:], strict=True)
+        )
+        assert got[r] == (pr.sensor.p_detect if d <= 3.0 + 1e-9 else 0.0)
+    assert set(got.tolist()) == {0.0, pr.sensor.p_detect}  # one route out of reach, one in
+
+
+def _seg_dist(x, p, q):
+    v = q - p
+    t = 0.0 if not v.any() else min(max(float((x - p) @ v / (v @ v)), 0.0), 1.0)
+    return float(np.hypot(*(x - p - t * v)))
