@@ -40,3 +40,29 @@ def test_cost_model_by_hand():
     # one agent with several routes: its one path always has fewer slots than its whole tree
     assert len(one.routes(0)) > 1
     assert not one_table_cheaper(one)
+
+
+def test_numba_switched_off_by_environment_gives_the_same_plan():
+    """SEARCHOPT_NUMBA=0: the decoupled planner runs the numpy code, never imports numba, and
+    plans what the default (compiled where numba is installed) plans."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from searchopt.problem import HorizonProblem
+
+    root = Path(__file__).resolve().parents[1]
+    inst = root / "models" / "instances" / "paper-2a-h3-rate.json"
+    code = (
+        "import sys; from searchopt.problem import HorizonProblem; "
+        "from searchopt.planners import kernels; from searchopt.planners.gbmps import plan_gbmps; "
+        f"p = plan_gbmps(HorizonProblem.load({str(inst)!r}), 'decoupled'); "
+        "print(kernels.AVAILABLE, 'numba' in sys.modules); print(repr(p))"
+    )
+    env = dict(os.environ, SEARCHOPT_NUMBA="0", PYTHONPATH=str(root))
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, cwd=root, capture_output=True, text=True, check=True
+    ).stdout.splitlines()
+    assert out[0] == "False False"
+    assert out[1] == repr(plan_gbmps(HorizonProblem.load(inst), "decoupled"))

@@ -13,15 +13,18 @@ the same bit for bit (tests/test_kernels.py checks both on many random tables):
 
 numba is imported, and the loops compiled or loaded from numba's disk cache, on the first
 call of :func:`compiled` (about 0.9 s once per process), not when searchopt is imported.
-Without numba (:data:`AVAILABLE` False) the planners use the numpy code.
+Without numba, or with the environment variable ``SEARCHOPT_NUMBA=0`` (:data:`AVAILABLE`
+False), the planners use the numpy code: the same plans, without numba's per-process start
+(worth it for one short decoupled run; docs/DECISIONS.md, "Planners").
 """
 
 from __future__ import annotations
 
+import os
 from importlib.util import find_spec
 from types import ModuleType
 
-AVAILABLE = find_spec("numba") is not None
+AVAILABLE = os.environ.get("SEARCHOPT_NUMBA", "1") != "0" and find_spec("numba") is not None
 
 
 def compiled() -> ModuleType:
