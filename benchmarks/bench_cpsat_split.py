@@ -20,11 +20,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import statistics
 import time
 from pathlib import Path
 from typing import Any
+
+from record import machine, write
 
 from searchopt.budget import Budget
 from searchopt.looks import build_looks
@@ -78,12 +79,7 @@ def main() -> None:
     a = ap.parse_args()
     opts = json.loads(a.options)
     res: dict[str, Any] = {
-        "machine": {
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-            "cpu_count": os.cpu_count(),
-            "load_avg_start": os.getloadavg(),
-        },
+        "machine": machine(),
         "repeat": a.repeat,
         "seeds": a.seeds,
         "options": opts,
@@ -113,10 +109,7 @@ def main() -> None:
             json.dumps({k: round(v, 4) if isinstance(v, float) else v for k, v in row.items()}),
             flush=True,
         )
-    res["machine"]["load_avg_end"] = os.getloadavg()
-    out = Path(a.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(res, indent=1), encoding="utf-8")
+    write(res, Path(a.out))
 
 
 if __name__ == "__main__":

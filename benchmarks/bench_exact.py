@@ -19,11 +19,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import statistics
 import time
 from pathlib import Path
 from typing import Any
+
+from record import machine, write
 
 from searchopt.models import cpsat, milp
 from searchopt.problem import HorizonProblem
@@ -86,12 +87,7 @@ def main() -> None:
     a = ap.parse_args()
     budget = Budget(time_limit=a.time_limit, threads=a.threads, options=json.loads(a.options))
     res: dict[str, Any] = {
-        "machine": {
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-            "cpu_count": os.cpu_count(),
-            "load_avg_start": os.getloadavg(),
-        },
+        "machine": machine(),
         "time_limit_s": a.time_limit,
         "repeat": a.repeat,
         "threads": a.threads,
@@ -102,10 +98,7 @@ def main() -> None:
             continue
         res[path.stem] = bench(HorizonProblem.load(path), a.repeat, budget, a.backends)
         print(path.stem, json.dumps(res[path.stem]), flush=True)
-    res["machine"]["load_avg_end"] = os.getloadavg()
-    out = Path(a.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(res, indent=1), encoding="utf-8")
+    write(res, Path(a.out))
 
 
 if __name__ == "__main__":

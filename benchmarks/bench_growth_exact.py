@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import resource
 import time
 import tracemalloc
@@ -26,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from record import machine, write
 
 from searchopt.budget import Budget
 from searchopt.library import scenario_problem
@@ -164,12 +163,7 @@ def main() -> None:
     ms = [1, 2] if a.quick else list(range(1, 9))
     hs = [1, 2] if a.quick else [1, 2, 3, 4]
     res: dict[str, Any] = {
-        "machine": {
-            "platform": platform.platform(),
-            "python": platform.python_version(),
-            "cpu_count": os.cpu_count(),
-            "load_avg_start": os.getloadavg(),
-        },
+        "machine": machine(),
         "limits_s": {"milp": a.milp_limit, "cpsat": a.cpsat_limit},
         "rows": [],
     }
@@ -195,10 +189,8 @@ def main() -> None:
         for k in ("milp", "cpsat")
     }
     res["fits"]["n_vars"] = fit([(r["agents"], r["horizon"], r["milp"]["n_vars"]) for r in rows])
-    res["machine"]["load_avg_end"] = os.getloadavg()
     name = "growth_exact_quick" if a.quick else "growth_exact"
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / f"{name}.json").write_text(json.dumps(res, indent=1), encoding="utf-8")
+    write(res, OUT / f"{name}.json")
     plot(rows, OUT / f"{name}.png")
     print(json.dumps({"fits": res["fits"], "build_memory": res["build_memory"]}, indent=1))
 
