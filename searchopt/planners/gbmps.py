@@ -108,6 +108,11 @@ class PathScorer(Protocol):
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores: ...
 
 
+def compiled_loops(scorer: object) -> bool:
+    """True when the scorer asks for compiled loops (its ``compiled``) and numba is there."""
+    return bool(getattr(scorer, "compiled", False)) and kernels.AVAILABLE
+
+
 @dataclass(frozen=True)
 class ForScorer:
     """Decoupled (method 1): r(P) is the FOR(P) reward, eq (17), with P_D(P) the sensor's P_D.
@@ -123,13 +128,13 @@ class ForScorer:
     compiled: bool = True
 
     def table(self, pr: HorizonProblem) -> LookTable | None:
-        fast = self.compiled and kernels.AVAILABLE
+        fast = compiled_loops(self)
         if self.tables == "one" or (self.tables == "auto" and not fast and one_table_cheaper(pr)):
             return build_looks(pr)
         return None
 
     def score(self, pr: HorizonProblem, a: int, u: Array, lt: LookTable | None) -> PathScores:
-        f = for_rewards if self.compiled and kernels.AVAILABLE else for_scores
+        f = for_rewards if compiled_loops(self) else for_scores
         return PathScores(f(pr, a, u, own=path_rate(pr)))
 
 
@@ -204,7 +209,7 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
     full = sc.table(pr) if lt is None else lt
     u = pr.weights.copy()
     agents = []
-    fast = bool(getattr(sc, "compiled", False)) and kernels.AVAILABLE
+    fast = compiled_loops(sc)
     for a in range(pr.n_agents):
         scores = sc.score(pr, a, u, full)
         r = _pick(pr, a, scores.rewards)
