@@ -178,17 +178,7 @@ def main() -> None:
             print(json.dumps(row), flush=True)
     big = [(max(ms), max(hs)), (max(ms), 3), (4, max(hs))]
     res["build_memory"] = {f"M{m}-l{h}": build_memory(instance(m, h)) for m, h in big}
-    res["fits"] = {
-        k: fit(
-            [
-                (r["agents"], r["horizon"], r[k]["wall_s"])
-                for r in rows
-                if r[k]["status"] == "optimal"
-            ]
-        )
-        for k in ("milp", "cpsat")
-    }
-    res["fits"]["n_vars"] = fit([(r["agents"], r["horizon"], r["milp"]["n_vars"]) for r in rows])
+    res["fits"] = fits(rows)
     name = "growth_exact_quick" if a.quick else "growth_exact"
     write(res, OUT / f"{name}.json")
     plot(rows, OUT / f"{name}.png")

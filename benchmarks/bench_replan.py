@@ -6,7 +6,9 @@
 1. One replan of 4 agents: team HorizonProblems (all 4 agents planning) snapshotted along
    coupled runs of the paper scenario; each is timed, per planner, as
    graph regeneration + problem build + look table + planning, median over instants and
-   repeats. The split is reported so that it is clear what dominates. Each regeneration is
+   repeats. The split is reported so that it is clear what dominates; `draw_ms_cpu` is the
+   particle prediction's normal draw alone at the same size, the part of the problem stage no
+   bit-identical change can remove. Each regeneration is
    timed without the G_k that dynamic_graph remembers from the last one (a mission reuses it
    at about a third of its replans: that shows in 2., not here).
 2. `simulate` of a one-hour mission, 4 agents, coupled, no stop at detection: wall time of
@@ -42,6 +44,18 @@ def _clock() -> tuple[float, float]:
     return time.perf_counter(), time.process_time()
 
 
+def _draw_ms_cpu(shape: tuple[int, ...]) -> float:
+    """CPU time of the prediction's normal draw alone at this problem's size (a floor).
+
+    BeliefModel.paths draws standard_normal((epochs, particles, 2)) from the world's stream; the
+    values fix every mission number, so no bit-identical speed-up can skip them.
+    """
+    rng = np.random.default_rng(0)
+    c0 = time.process_time()
+    rng.standard_normal(shape)
+    return 1e3 * (time.process_time() - c0)
+
+
 def replan_times(seeds: int, every: int = 6) -> dict:
     sc = load_scenario(SCENARIO)
     rows: dict[str, list[dict[str, float]]] = {"coupled": [], "decoupled": []}
@@ -73,6 +87,7 @@ def replan_times(seeds: int, every: int = 6) -> dict:
                         row["total_ms"] = 1e3 * (c4[0] - c0[0])
                         row["total_ms_cpu"] = 1e3 * (c4[1] - c0[1])
                         row["planner_ms_cpu"] = 1e3 * (c4[1] - c2[1])
+                        row["draw_ms_cpu"] = _draw_ms_cpu(pr.part_pos.shape)
                         rows[name].append(row)
             done = sim.step()
             k += 1
