@@ -129,9 +129,14 @@ class HorizonProblem:
             m = self.part_track == t
             wt = self.part_w[m]
             if wt.sum() > 0:
-                # part_pos[:, m] (a boolean mask on axis 1 is slow) with its memory layout,
-                # (particle, epoch, xy), so that einsum runs the same loops on it
-                x = np.take(by_part, np.flatnonzero(m), 0).transpose(1, 0, 2)
+                at = np.flatnonzero(m)
+                if at[-1] - at[0] + 1 == len(at):  # one run (the belief's tracks are): a view
+                    x = self.part_pos[:, at[0] : at[-1] + 1]
+                else:
+                    # part_pos[:, m] (a boolean mask on axis 1 is slow) with its memory layout
+                    x = np.take(by_part, at, 0).transpose(1, 0, 2)
+                # einsum sums over p in particle order on either layout (the same doubles:
+                # tests/test_problem.py compares both)
                 out[:, j] = np.einsum("epk,p->ek", x, wt) / wt.sum()
         return out
 

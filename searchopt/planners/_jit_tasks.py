@@ -82,9 +82,7 @@ def path_tasks(
     disc_ptr: Array,
     disc: Array,
     cc: Array,
-    px: Array,
-    py: Array,
-    n_part: int,
+    pos: Array,
     live: Array,
     w: Array,
 ) -> tuple[Array, Array, Array, Array, Array]:
@@ -92,8 +90,8 @@ def path_tasks(
 
     grid = (nx, ny, dx, dy); radii = (r_for + TOL, (r_for + TOL)^2, r_fov + TOL,
     (r_fov + TOL)^2) as looks.py computes them; disc_ptr, disc: the cells within r_fov of each
-    cell centre; cc: cloud centres (epoch, track, 2); px, py: particle positions flat by
-    (epoch, particle); live: the particles of positive weight, ascending; w: element weights.
+    cell centre; cc: cloud centres (epoch, track, 2); pos: particle positions (epoch, particle,
+    2); live: the particles of positive weight, ascending; w: element weights.
     Returns (slot_ptr, aims, cand_cell (-1: a cloud centre), cov_ptr, cov_el); a task covering
     no weight is dropped.
 
@@ -113,31 +111,37 @@ def path_tasks(
     fcells = np.empty(64 + 4 * int((reach_for / dx + 2) * (reach_for / dy + 2)), np.int64)
     cells = np.empty(64 + 4 * int((reach_fov / dx + 2) * (reach_fov / dy + 2)), np.int64)
     at_cell = np.full(n_cells, -1, np.int64)  # FOR cell -> its index among the slot's aims
-    near = np.empty(len(live), np.int64)
+    near = np.empty(len(live) + 1, np.int64)  # + 1: the branchless fill writes one ahead
+    big2 = big * big
     window = (int(2 * reach_fov / dx) + 2) * (int(2 * reach_fov / dy) + 2)  # cells per particle
     pair_k = np.empty(1024, np.int64)
     pair_j = np.empty(1024, np.int64)
+    n_t = cc.shape[1]
+    cnt = np.zeros(len(fcells) + 1, np.int64)
+    fill = np.zeros(len(fcells) + 1, np.int64)
+    by_aim = np.empty(1024, np.int64)
+    found = np.empty(len(live) + 1, np.int64)
     n_c, n_el = 0, 0
     for s in range(len(epoch)):
         ux, uy = uav[s, 0], uav[s, 1]
-        base = epoch[s] * n_part
+        p = pos[epoch[s]]
         n_f = _disc_cells(ux, uy, reach_for, thr_for, nx, ny, dx, dy, fcells)
         for k in range(n_f):
             at_cell[fcells[k]] = k
-        m = 0  # the live particles within reach of the slot, ascending
-        for j in live:
-            ex, ey = px[base + j] - ux, py[base + j] - uy
-            if ex * ex + ey * ey <= big * big:
-                near[m] = j
-                m += 1
+        m = 0  # the live particles within reach of the slot, ascending (without a branch)
+        for i in range(len(live)):
+            j = live[i]
+            ex, ey = p[j, 0] - ux, p[j, 1] - uy
+            near[m] = j
+            m += ex * ex + ey * ey <= big2
         # (aim, particle) pairs of the cell-centre aims, particle by particle
         n_pair = 0
-        cnt = np.zeros(n_f + 1, np.int64)
+        cnt[: n_f + 1] = 0
         pair_k = _grow_i(pair_k, m * window)
         pair_j = _grow_i(pair_j, m * window)
         for i in range(m):
             j = near[i]
-            qx, qy = px[base + j], py[base + j]
+            qx, qy = p[j, 0], p[j, 1]
             # the columns and rows whose centres can lie within reach (a hair wider: the
             # exact test below decides)
             x0 = max(int(np.ceil((qx - reach_fov) / dx - 0.5 - 1e-9)), 0)
@@ -157,53 +161,68 @@ def path_tasks(
                         cnt[k + 1] += 1
         for k in range(n_f):
             cnt[k + 1] += cnt[k]
-        by_aim = np.empty(n_pair, np.int64)  # the pairs by aim, particles ascending in each
-        fill = cnt[:-1].copy()
+        by_aim = _grow_i(by_aim, n_pair)  # the pairs by aim, particles ascending in each
+        fill[:n_f] = cnt[:n_f]
         for i in range(n_pair):
             by_aim[fill[pair_k[i]]] = pair_j[i]
             fill[pair_k[i]] += 1
         for k in range(n_f):
             at_cell[fcells[k]] = -1
-        # candidates: the cells in the FOR (cells_within's order), then the cloud centres
-        n_t = cc.shape[1]
-        for k in range(n_f + n_t):
-            if k < n_f:
-                cell = fcells[k]
-                qx, qy = ((cell % nx) + 0.5) * dx, ((cell // nx) + 0.5) * dy
-                lo, hi = disc_ptr[cell], disc_ptr[cell + 1]
-                n_cov = hi - lo
-                cells[:n_cov] = disc[lo:hi]
-                p0, n_p = cnt[k], cnt[k + 1] - cnt[k]
-                found = by_aim[p0 : p0 + n_p]
-            else:
-                cell = -1
-                qx, qy = cc[epoch[s], k - n_f, 0], cc[epoch[s], k - n_f, 1]
-                ex, ey = qx - ux, qy - uy
-                if not ex * ex + ey * ey <= thr_for:
-                    continue
-                n_cov = _disc_cells(qx, qy, reach_fov, thr_fov, nx, ny, dx, dy, cells)
-                found = np.empty(m, np.int64)
-                n_p = 0
-                for i in range(m):
-                    j = near[i]
-                    ex, ey = px[base + j] - qx, py[base + j] - qy
-                    if ex * ex + ey * ey <= thr_fov:
-                        found[n_p] = j
-                        n_p += 1
+        # candidates: the cells in the FOR (cells_within's order), then the cloud centres;
+        # room for all the cells' first (their coverage is known), the clouds' grow below
+        aims = _grow_f(aims, n_c + n_f + n_t)
+        cand_cell = _grow_i(cand_cell, n_c + n_f + n_t)
+        cov_ptr = _grow_i(cov_ptr, n_c + n_f + n_t + 1)
+        need = n_el + n_pair
+        for k in range(n_f):
+            need += disc_ptr[fcells[k] + 1] - disc_ptr[fcells[k]]
+        cov_el = _grow_i(cov_el, need)
+        for k in range(n_f):
+            cell = fcells[k]
+            lo, hi = disc_ptr[cell], disc_ptr[cell + 1]
+            p0, p1 = cnt[k], cnt[k + 1]
+            weight = False
+            for i in range(lo, hi):
+                weight |= w[disc[i]] > 0
+            for i in range(p0, p1):
+                weight |= w[n_cells + by_aim[i]] > 0
+            if not weight:  # covers no weight: it can only tie with staying idle
+                continue
+            aims[n_c, 0], aims[n_c, 1] = ((cell % nx) + 0.5) * dx, ((cell // nx) + 0.5) * dy
+            cand_cell[n_c] = cell
+            for i in range(lo, hi):  # rows then columns: ascending
+                cov_el[n_el] = disc[i]
+                n_el += 1
+            for i in range(p0, p1):
+                cov_el[n_el] = n_cells + by_aim[i]
+                n_el += 1
+            n_c += 1
+            cov_ptr[n_c] = n_el
+        for t in range(n_t):
+            qx, qy = cc[epoch[s], t, 0], cc[epoch[s], t, 1]
+            ex, ey = qx - ux, qy - uy
+            if not ex * ex + ey * ey <= thr_for:
+                continue
+            n_cov = _disc_cells(qx, qy, reach_fov, thr_fov, nx, ny, dx, dy, cells)
+            n_p = 0
+            for i in range(m):
+                j = near[i]
+                ex, ey = p[j, 0] - qx, p[j, 1] - qy
+                if ex * ex + ey * ey <= thr_fov:
+                    found[n_p] = j
+                    n_p += 1
             weight = False
             for i in range(n_cov):
                 weight |= w[cells[i]] > 0
             for i in range(n_p):
                 weight |= w[n_cells + found[i]] > 0
-            if not weight:  # covers no weight: it can only tie with staying idle
+            if not weight:
                 continue
-            aims = _grow_f(aims, n_c + 1)
-            cand_cell = _grow_i(cand_cell, n_c + 1)
-            cov_ptr = _grow_i(cov_ptr, n_c + 2)
             cov_el = _grow_i(cov_el, n_el + n_cov + n_p)
             aims[n_c, 0], aims[n_c, 1] = qx, qy
-            cand_cell[n_c] = cell
-            cov_el[n_el : n_el + n_cov] = cells[:n_cov]  # rows then columns: ascending
+            cand_cell[n_c] = -1
+            for i in range(n_cov):
+                cov_el[n_el + i] = cells[i]
             for i in range(n_p):
                 cov_el[n_el + n_cov + i] = n_cells + found[i]
             n_el += n_cov + n_p

@@ -228,10 +228,9 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
         else:
             for c in choice[choice >= 0]:
                 table.apply(u, int(c))
-        aims = tuple(
-            None if c < 0 else (float(table.cand_aim[c][0]), float(table.cand_aim[c][1]))
-            for c in choice
-        )
+        ch = np.asarray(choice, np.int64).tolist()
+        xy = table.cand_aim[ch].tolist() if table.n_cands else ch  # as Python floats
+        aims = tuple(None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True))
         agents.append(AgentPlan(pr.routes(a)[r].path, aims))
     return Plan(tuple(agents))
 

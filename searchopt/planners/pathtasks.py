@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ..looks import LookTable, _cached, _cell_discs, _columns, build_looks
+from ..looks import LookTable, _cached, _cell_discs, build_looks
 from ..problem import HorizonProblem
 from ..sensor import TOL
 from . import kernels
@@ -28,16 +28,21 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
         return build_looks(pr, {a: pr.routes(a)[r].nodes})
     fixed = _cached(pr, "path-tasks", lambda: _per_problem(pr))
     tree = pr.nodes(a)
-    nodes = sorted(pr.routes(a)[r].nodes)  # build_looks numbers slots in node order
+    route = pr.routes(a)[r]
+    nodes = sorted(route.nodes)  # build_looks numbers slots in node order
     sizes = [len(tree[n].epochs) for n in nodes]
-    epoch = np.array([e for n in nodes for e in tree[n].epochs], np.int64)
-    uav = np.concatenate(
-        [np.zeros((0, 2))]
-        + [
-            np.asarray(tree[n].uav[:k], float).reshape(-1, 2)
-            for n, k in zip(nodes, sizes, strict=True)
-        ]
-    )
+    if list(route.nodes) == nodes:  # a child comes after its parent: the route's own rows
+        epoch = np.array(route.epochs, np.int64)  # writeable copies: the kernel's types
+        uav = np.array(route.uav, float).reshape(-1, 2)
+    else:
+        epoch = np.array([e for n in nodes for e in tree[n].epochs], np.int64)
+        uav = np.concatenate(
+            [np.zeros((0, 2))]
+            + [
+                np.asarray(tree[n].uav[:k], float).reshape(-1, 2)
+                for n, k in zip(nodes, sizes, strict=True)
+            ]
+        )
     slot_ptr, aims, _, cov_ptr, cov_el = kernels.compiled_tasks().path_tasks(
         uav, epoch, *fixed[:-1]
     )
@@ -74,7 +79,6 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
         raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
     g, s = pr.grid, pr.sensor
     disc_ptr, disc = _cell_discs(g, s.r_fov)
-    px, py = _cached(pr, "part-xy", lambda: _columns(pr.part_pos))
     radii = np.array([s.r_for + TOL, _thr(s.r_for), s.r_fov + TOL, _thr(s.r_fov)])
     grid = np.array([g.nx, g.ny, g.dx, g.dy], float)
     live = np.flatnonzero(pr.part_w > 0)
@@ -86,9 +90,7 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
         disc_ptr,
         disc,
         pr.cloud_centres,
-        px,
-        py,
-        pr.part_pos.shape[1],
+        np.ascontiguousarray(pr.part_pos, float),
         live,
         pr.weights,
         none,
