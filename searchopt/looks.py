@@ -151,19 +151,20 @@ def flown_segments(
     """The distinct flown segments (end points x0, y0, x1, y1) of all route-tree nodes of all
     agents, the (global node id, segment) pairs, and each agent's first global node id (the
     last entry: the node count). Node 0 of an agent flies its committed stretch."""
-    pos = pr.graph.positions
+    pos = pr.graph.positions.tolist()  # the same floats as pos[v].tolist(), listed once
     seg_id: dict[tuple[float, ...], int] = {}  # segment end points -> segment
     occ: list[tuple[int, int]] = []  # (global node id, segment) of every flown segment
     first = [0]  # global id of each agent's node 0
     for a in range(pr.n_agents):
         ag = pr.agents[a]
-        root = [tuple(map(float, ag.position))] + [tuple(pos[v].tolist()) for v in ag.committed]
+        root = [tuple(map(float, ag.position))] + [tuple(pos[v]) for v in ag.committed]
         for p, q in zip(root[:-1], root[1:], strict=True):
             occ.append((first[-1], seg_id.setdefault((*p, *q), len(seg_id))))
+        g, last = first[-1], ag.committed[-1]
         for n, node in enumerate(pr.nodes(a)[1:], start=1):
-            prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
-            key = (*pos[prev].tolist(), *pos[node.prefix[-1]].tolist())
-            occ.append((first[-1] + n, seg_id.setdefault(key, len(seg_id))))
+            pre = node.prefix
+            key = (*pos[pre[-2] if len(pre) > 1 else last], *pos[pre[-1]])
+            occ.append((g + n, seg_id.setdefault(key, len(seg_id))))
         first.append(first[-1] + len(pr.nodes(a)))
     return list(seg_id), occ, first
 

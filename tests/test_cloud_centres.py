@@ -1,9 +1,10 @@
 """Cloud centres (the particle clouds' weighted centres of mass per epoch), exactly.
 
 ``HorizonProblem.cloud_centres`` reads a track stored as one run of particles as a view and
-any other track through a copy; both must give the doubles of the plain sum over the track's
-particles in particle order, divided by numpy's sum of the weights (every candidate aim, and
-so every plan and mission number, rests on them).
+any other track through a copy, and the decoupled planner's ``pathtasks.cloud_centres`` sums
+runs compiled; all must give the doubles of the plain sum over the track's particles in
+particle order, divided by numpy's sum of the weights (every candidate aim, and so every plan
+and mission number, rests on them).
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ import numpy as np
 import pytest
 
 from searchopt.config import load_scenario
+from searchopt.planners import kernels
+from searchopt.planners.pathtasks import cloud_centres
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator
 from searchopt.world import snapshot
@@ -56,8 +59,10 @@ def _problems():
 
 @pytest.mark.parametrize("pr", list(_problems()))
 def test_cloud_centres_are_the_plain_sums(pr):
-    got = pr.cloud_centres
     want = ref_cloud_centres(pr)
+    if kernels.AVAILABLE:  # first, while the property is not computed yet
+        np.testing.assert_array_equal(cloud_centres(pr), want)
+    got = pr.cloud_centres
     assert got.shape == want.shape
     np.testing.assert_array_equal(got, want)
 
@@ -80,6 +85,8 @@ def test_cloud_centres_on_paper_snapshots():
             # one epoch of the reference (it is slow in Python): all tracks, both coordinates
             sub = replace(pr, part_pos=pr.part_pos[:2])
             np.testing.assert_array_equal(pr.cloud_centres[:2], ref_cloud_centres(sub))
+            if kernels.AVAILABLE:
+                np.testing.assert_array_equal(cloud_centres(sub), ref_cloud_centres(sub))
             n += pr.cloud_centres.shape[1]
         sim.step()
     assert n > 0

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from searchopt import looks
-from searchopt.looks import build_looks
+from searchopt.looks import build_looks, flown_segments
 
 from .helpers import make_problem, ref_covered
 
@@ -93,3 +93,21 @@ def test_near_pieces_exact_distance(seed):
     dist = np.sqrt(((curve - pts[:, None, :]) ** 2).sum(2)).min(1)
     clear = np.abs(dist - 2.0) > 0.01
     np.testing.assert_array_equal(got[clear], dist[clear] <= 2.0)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_flown_segments_are_the_route_tree_edges(seed):
+    pr = make_problem(seed, n_agents=3, horizon=2 + seed % 2)
+    keys, occ, first = flown_segments(pr)
+    assert len(set(keys)) == len(keys)  # distinct segments
+    xy = pr.graph.positions
+    want = []  # (global node, segment end points) from the route tree, node by node
+    for a, ag in enumerate(pr.agents):
+        pts = [tuple(map(float, ag.position))] + [tuple(map(float, xy[v])) for v in ag.committed]
+        want += [(first[a], (*p, *q)) for p, q in zip(pts[:-1], pts[1:], strict=True)]
+        for n, node in enumerate(pr.nodes(a)[1:], start=1):
+            prev = node.prefix[-2] if len(node.prefix) > 1 else ag.committed[-1]
+            seg = (*map(float, xy[prev]), *map(float, xy[node.prefix[-1]]))
+            want.append((first[a] + n, seg))
+    assert [(g, keys[s]) for g, s in occ] == want
+    assert first[-1] == sum(len(pr.nodes(a)) for a in range(pr.n_agents))

@@ -231,3 +231,17 @@ def path_tasks(
         slot_ptr[s + 1] = n_c
     out = (aims[:n_c].copy(), cand_cell[:n_c].copy(), cov_ptr[: n_c + 1].copy())
     return slot_ptr, out[0], out[1], out[2], cov_el[:n_el].copy()
+
+
+@_compiled
+def cloud_sums(pos: Array, w: Array, lo: int, hi: int) -> Array:
+    """(epoch, xy) sums of pos[e, p] w[p] over the particles p = lo..hi-1, added in particle
+    order from 0.0: ``np.einsum("epk,p->ek", pos[:, lo:hi], w[lo:hi])`` bit for bit (einsum's
+    loop over p is a plain running sum; tests/test_cloud_centres.py)."""
+    out = np.zeros((pos.shape[0], 2))
+    for p in range(lo, hi):
+        wp = w[p]
+        for e in range(pos.shape[0]):  # every (e, xy) its own running sum
+            out[e, 0] += pos[e, p, 0] * wp
+            out[e, 1] += pos[e, p, 1] * wp
+    return out

@@ -63,12 +63,10 @@ def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
 def _routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
     """route -> the segments of its nodes (from the second with ``own``), CSR."""
     (node_ptr, node_seg, first), *_ = _cached(pr, "for-compiled", lambda: _segments(pr))
+    lo = node_ptr[first[a] : first[a + 1] + 1].tolist()  # this agent's nodes, as Python ints
+    seg = node_seg.tolist()
     segs = [
-        [
-            int(s)
-            for n in route.nodes[int(own) :]
-            for s in node_seg[node_ptr[first[a] + n] : node_ptr[first[a] + n + 1]]
-        ]
+        [s for n in route.nodes[int(own) :] for s in seg[lo[n] : lo[n + 1]]]
         for route in pr.routes(a)
     ]
     ptr = np.cumsum([0] + [len(x) for x in segs]).astype(np.int64)

@@ -89,7 +89,7 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
         radii,
         disc_ptr,
         disc,
-        pr.cloud_centres,
+        cloud_centres(pr),
         np.ascontiguousarray(pr.part_pos, float),
         live,
         pr.weights,
@@ -100,3 +100,23 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
 def _thr(r: float) -> float:
     """(r + TOL)^2 exactly as :func:`searchopt.sensor.within` computes it."""
     return float((np.asarray(r) + TOL) ** 2)
+
+
+def cloud_centres(pr: HorizonProblem) -> Array:
+    """``pr.cloud_centres`` (the same doubles), its sums compiled when every track is one run
+    of particles (as the belief stores them); else, or once computed, the property itself."""
+    if "cloud_centres" in vars(pr) or len(pr.part_w) == 0 or pr.part_w.sum() <= 0:
+        return pr.cloud_centres
+    track = pr.part_track
+    if len(track) > 1 and not (track[1:] >= track[:-1]).all():
+        return pr.cloud_centres
+    tracks = np.unique(track)
+    bounds = np.searchsorted(track, tracks).tolist() + [len(track)]
+    out = np.zeros((pr.n_epochs, len(tracks), 2))
+    pos, w = np.ascontiguousarray(pr.part_pos, float), np.ascontiguousarray(pr.part_w, float)
+    for j in range(len(tracks)):
+        lo, hi = bounds[j], bounds[j + 1]
+        wt = pr.part_w[lo:hi]
+        if wt.sum() > 0:  # as HorizonProblem.cloud_centres: the sums over the weights' sum
+            out[:, j] = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi) / wt.sum()
+    return out
