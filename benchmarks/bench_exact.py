@@ -41,8 +41,18 @@ BACKENDS: dict[str, Any] = {
     "cpsat": cpsat.solve,
 }
 # route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs (and
-# those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP)
-COUNTS = ("nodes", "lps", "mips", "flow_lps", "flow_pruned", "compact_skipped")
+# those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP), flow
+# MIPs that waited in the heap and nodes put back with their own bound (routebb.py)
+COUNTS = (
+    "nodes",
+    "lps",
+    "mips",
+    "flow_lps",
+    "flow_pruned",
+    "compact_skipped",
+    "flow_waiting",
+    "requeued",
+)
 
 
 def bench(pr: HorizonProblem, repeat: int, budget: Budget, backends: list[str]) -> dict[str, Any]:

@@ -122,3 +122,39 @@ def test_compact_first_mip_given_up_stays_exact(monkeypatch: pytest.MonkeyPatch)
         assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
         skipped += int(res.info["compact_skipped"])  # type: ignore[call-overload]
     assert skipped > 0
+
+
+def test_waiting_flow_mips_and_requeued_leaves_are_exercised(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """With every leaf sent to the flow, some flow MIP waits in the heap behind its flow LP's
+    bound and some route-integral node goes back with its own bound (routebb.py; the exactness
+    of those solves is checked by test_route_branching_with_the_flow_is_exact)."""
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
+    infos = [milp.solve(tiny(s), Budget(time_limit=60)).info for s in SLEW]
+    assert sum(int(i["flow_waiting"]) for i in infos) > 0  # type: ignore[call-overload]
+    assert sum(int(i["requeued"]) for i in infos) > 0  # type: ignore[call-overload]
+
+
+@pytest.mark.parametrize("seed", SLEW)
+def test_failing_flow_mips_never_claim_a_wrong_optimum(
+    seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Every flow MIP fails (no plan, its bound only the flow LP's): the bound stays at or
+    above brute force's optimum, and "optimal" is claimed only at that optimum."""
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
+
+    def fail(
+        self: leafsolve.RouteFixed, pend: leafsolve.Pending, *_: object
+    ) -> tuple[float, float, None]:
+        self.stats["mips"] += 1
+        return -math.inf, pend.bound, None
+
+    monkeypatch.setattr(leafsolve.RouteFixed, "flow_mip", fail)
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    assert best.objective is not None
+    res = milp.solve(pr, Budget(time_limit=60))
+    assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
+    if res.status == "optimal":
+        assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)

@@ -142,6 +142,25 @@ class RouteFixed:
         """(value, bound, values) of a route-fixed problem: the compact MIP, and under slew, if
         it does not close (or is given up, :data:`COMPACT_GIVE_UP`), the sequence flow: its
         LP, then its MIP unless the LP prunes against the incumbent ``inc``."""
+        val, bnd, vals, pend = self.leaf_bound(combo, deadline, inc, rel_gap, abs_gap)
+        if pend is None:
+            return val, bnd, vals
+        val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
+        if vals2 is not None and val2 > val:
+            val, vals = val2, vals2
+        return val, min(bnd, bnd2), vals
+
+    def leaf_bound(
+        self,
+        combo: tuple[int, ...],
+        deadline: float,
+        inc: float,
+        rel_gap: float,
+        abs_gap: float,
+    ) -> tuple[float, float, Array | None, Pending | None]:
+        """:meth:`leaf` up to the flow LP: (value, bound, values, pending), pending the flow
+        MIP still to run (:meth:`flow_mip`) when the flow LP does not prune; the bound is then
+        at most the flow LP's (``pending.bound``)."""
         val, bnd, vals = -math.inf, math.inf, None
         ok, failed = self.compact
         if self.flow and failed >= COMPACT_GIVE_UP and failed > ok:
@@ -153,19 +172,14 @@ class RouteFixed:
             # (an infinite bound, a MIP stopped before its root, is never within the tolerance)
             closed = math.isfinite(bnd) and bnd <= top + gap_tolerance(bnd, rel_gap, abs_gap)
             if not self.flow:
-                return val, bnd, vals
+                return val, bnd, vals, None
             self.compact[0 if closed else 1] += 1
             if closed:
-                return val, bnd, vals
+                return val, bnd, vals, None
         if time.perf_counter() >= deadline or interrupt.requested():
-            return val, bnd, vals
+            return val, bnd, vals, None
         b, pend = self.flow_lp(combo, deadline, max(inc, val), rel_gap, abs_gap)
-        if pend is None:
-            return val, min(bnd, b), vals
-        val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
-        if vals2 is not None and val2 > val:
-            val, vals = val2, vals2
-        return val, min(bnd, bnd2), vals
+        return val, min(bnd, b), vals, pend
 
     def flow_lp(
         self, combo: tuple[int, ...], deadline: float, inc: float, rel_gap: float, abs_gap: float

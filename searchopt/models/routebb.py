@@ -25,7 +25,7 @@ from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Event, Master, ModelData, Row, X, Z
 from .highsutil import joint, limit, matrix, new_highs, option, run
-from .leafsolve import RouteFixed
+from .leafsolve import Pending, RouteFixed
 from .seqbound import SequenceBound, applies
 
 Array = np.ndarray
@@ -62,6 +62,8 @@ class RouteBranching:
             "flow_lps": 0,
             "flow_pruned": 0,
             "compact_skipped": 0,
+            "flow_waiting": 0,
+            "requeued": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
@@ -104,6 +106,13 @@ class RouteBranching:
         # route combinations already solved as MIPs -> their proven bound (a heuristic MIP may
         # have stopped at its share of the time: the leaf is solved again if it stays open)
         seen: dict[tuple[int, ...], float] = {}
+        # under the sequence flow (README "Sequence flow"): a leaf whose flow LP does not prune
+        # waits in the heap, keyed by that LP's bound, for its flow MIP; a node whose routes are
+        # integral and whose LP bound is below the best open key goes back into the heap with
+        # that bound before any leaf solve. Both are keyed by minus a serial number in the
+        # entry's third place (the branching children's entries there are >= 0)
+        waiting: dict[int, Pending] = {}
+        known: dict[int, tuple[float, Array]] = {}
         n_ag = md.problem.n_agents
         heap: list[tuple[float, int, int, tuple[int, ...]]] = [(-math.inf, 0, 0, (-1,) * n_ag)]
         count, timed_out = 0, False
@@ -126,15 +135,25 @@ class RouteBranching:
             if time.perf_counter() >= deadline or interrupt.requested():
                 timed_out = True
                 break
-            heapq.heappop(heap)
-            b, v = self._lp(fix, deadline)
+            _, _, key, _ = heapq.heappop(heap)
+            if key in waiting:  # a leaf's flow MIP (its flow LP did not prune it)
+                pw = waiting.pop(key)
+                val, bnd, vals = self.fixed.flow_mip(pw, deadline, rel_gap, abs_gap)
+                seen[pw.combo] = min(seen[pw.combo], bnd)
+                if vals is not None and val > inc:
+                    inc, best = val, vals
+                closed = max(closed, bnd)
+                timed_out = timed_out or bnd > inc + tol(bnd)
+                continue
+            again = key in known  # (counted as a node when it was first solved)
+            b, v = known.pop(key) if again else self._lp(fix, deadline)
             if v is None:
                 if b == math.inf:  # the LP hit the time limit: keep the parent's bound
                     heapq.heappush(heap, (nb, depth, count, fix))
                     timed_out = True
                     break
                 continue  # infeasible
-            self.stats["nodes"] += 1
+            self.stats["nodes"] += 0 if again else 1
             if b <= inc + tol(b):
                 closed = max(closed, b)
                 continue
@@ -167,14 +186,38 @@ class RouteBranching:
             if routes_int:
                 combo = tuple(int(np.argmax(np.where(la == a, z, -1.0))) for a in range(n_ag))
                 old = seen.get(combo)
-                if old is None or (not free and not old <= inc + tol(min(old, b))):
+                if self.flow and heap and b < -heap[0][0] and (old is None or not free):
+                    # best first by the node's own bound, not its parent's, before a leaf
+                    # solve (exact-tried.md, sixth session)
+                    count += 1
+                    self.stats["requeued"] += 1
+                    known[-count] = (b, v)
+                    heapq.heappush(heap, (-b, depth, -count, fix))
+                    continue
+                if combo in (pw.combo for pw in waiting.values()):
+                    if not free:  # the waiting flow MIP's entry carries this leaf's bound
+                        continue
+                elif old is None or (not free and not old <= inc + tol(min(old, b))):
                     # a heuristic MIP (free agents remain) gets a fifth of the time left
                     now = time.perf_counter()
                     stop = deadline if not free else now + HEURISTIC_SHARE * (deadline - now)
-                    val, bnd, vals = self.fixed.leaf(combo, stop, inc, rel_gap, abs_gap)
+                    if self.flow:
+                        val, bnd, vals, pend = self.fixed.leaf_bound(
+                            combo, stop, inc, rel_gap, abs_gap
+                        )
+                    else:
+                        val, bnd, vals = self.fixed.leaf(combo, stop, inc, rel_gap, abs_gap)
+                        pend = None
                     seen[combo] = bnd if old is None else min(old, bnd)
                     if vals is not None and val > inc:
                         inc, best = val, vals
+                    if pend is not None and pend.bound > inc + tol(pend.bound):
+                        count += 1
+                        self.stats["flow_waiting"] += 1
+                        waiting[-count] = pend
+                        heapq.heappush(heap, (-pend.bound, -n_ag - 1, -count, combo))
+                        if not free:
+                            continue
                 if not free:  # the node is the route-fixed MIP itself
                     bnd = min(seen[combo], b)
                     closed = max(closed, bnd)
