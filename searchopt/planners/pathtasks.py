@@ -46,8 +46,11 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
     slot_ptr, aims, _, cov_ptr, cov_el = kernels.compiled_tasks().path_tasks(
         uav, epoch, *fixed[:-1]
     )
-    cand_slot = np.repeat(np.arange(len(epoch)), np.diff(slot_ptr))
-    pd = np.asarray(pr.sensor.p_d(uav[cand_slot], aims), float)
+    if pr.sensor.constant_pd:  # p_d's np.full, without the gather it ignores
+        pd = np.full(len(aims), pr.sensor.p_detect, float)
+    else:
+        cand_slot = np.repeat(np.arange(len(epoch)), slot_ptr[1:] - slot_ptr[:-1])
+        pd = np.asarray(pr.sensor.p_d(uav[cand_slot], aims), float)
     ids = np.arange(len(epoch))
     ids.setflags(write=False)
     node_slots = list(fixed[-1])

@@ -94,10 +94,11 @@ def assignment_applies(lt: LookTable, slots: Array) -> bool:
         return False
     if len(slots) == 0:  # no epoch: the empty schedule is trivially exact
         return True
+    slots = np.asarray(slots)
     s0, s1 = int(slots[0]), int(slots[-1])
-    if s1 - s0 + 1 == len(slots) and (np.diff(slots) == 1).all():  # a run of slots: a run of
-        lo, hi = int(lt.slot_ptr[s0]), int(lt.slot_ptr[s1 + 1])  # candidates, no gather
-        return bool((np.diff(lt.cov_ptr[lo : hi + 1]) == 1).all())
+    if s1 - s0 + 1 == len(slots) and (slots[1:] - slots[:-1] == 1).all():  # a run of slots:
+        lo, hi = int(lt.slot_ptr[s0]), int(lt.slot_ptr[s1 + 1])  # a run of candidates
+        return bool((lt.cov_ptr[lo + 1 : hi + 1] - lt.cov_ptr[lo:hi] == 1).all())
     c = lt.slot_cands(slots)
     return bool(np.all(lt.cov_ptr[c + 1] - lt.cov_ptr[c] == 1))
 
