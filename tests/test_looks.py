@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from searchopt import looks
-from searchopt.looks import build_looks, flown_segments
+from searchopt.forsets import _near_pieces, flown_segments
+from searchopt.looks import build_looks
 
 from .helpers import make_problem, ref_covered
 
@@ -84,7 +85,7 @@ def test_near_pieces_exact_distance(seed):
     away = sa[pi[:50]] - sb[pi[:50]]
     norm = np.linalg.norm(away, axis=1, keepdims=True)
     pts[:50] = sa[pi[:50]] + 2.0 * np.where(norm > 0, away / np.maximum(norm, 1e-300), [1.0, 0.0])
-    got = looks._near_pieces(pi, pts, sa, sb, 2.0)
+    got = _near_pieces(pi, pts, sa, sb, 2.0)
     np.testing.assert_array_equal(got, _near_rows(pi, pts, sa, sb, 2.0))
     assert got[:50].all()  # distance 2 (+ rounding) is inside the tolerant disc
     # independently: the distance to the segment by dense sampling, away from the boundary

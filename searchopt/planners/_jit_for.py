@@ -1,7 +1,7 @@
 """FOR(P) rewards (eq 17) compiled by numba (see :mod:`.forpath`, which calls these).
 
 The particles inside FOR(P) of a segment are those within r_for of one of its pieces, tested
-with the point-to-piece distance of ``looks._near_pieces`` on the pieces of ``looks._pieces``
+with the point-to-piece distance of ``forsets._near_pieces`` on the pieces of ``forsets._pieces``
 (the same doubles in the same order); buckets of side r_for only choose which pairs get the
 test. (A route's reward, from these sets, is ``_jit.route_rewards``: beside the pairwise sum.)
 """

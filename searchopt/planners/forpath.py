@@ -2,10 +2,10 @@
 
 The decoupled planner compares every candidate path by its FOR(P) reward: P_D times the
 remaining mass u inside the union of FOR discs along the route (2.5, on the positions of
-epoch 0). ``gbmps.for_scores`` gets it from :func:`searchopt.looks.for_elements` (one numpy
+epoch 0). ``gbmps.for_scores`` gets it from :func:`searchopt.forsets.for_elements` (one numpy
 join of all nodes); :func:`for_rewards` gives the same doubles from :mod:`._jit_for`: per
 problem the particles inside FOR(P) of every flown segment (the cells are the segment cache of
-looks.py, geometry only), per agent one pass over its routes (tests/test_forpath.py checks
+forsets.py, geometry only), per agent one pass over its routes (tests/test_forpath.py checks
 both on random and paper problems).
 """
 
@@ -15,7 +15,8 @@ from typing import Any
 
 import numpy as np
 
-from ..looks import _cached, _segment_cells, flown_segments
+from ..forsets import _segment_cells, flown_segments
+from ..looks import _cached
 from ..problem import HorizonProblem
 from ..sensor import TOL
 from . import kernels

@@ -26,7 +26,8 @@ from typing import Protocol
 import numpy as np
 
 from ..evaluate import evaluate
-from ..looks import LookTable, build_looks, for_elements
+from ..forsets import for_elements
+from ..looks import LookTable, build_looks
 from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
