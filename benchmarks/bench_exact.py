@@ -42,7 +42,8 @@ BACKENDS: dict[str, Any] = {
 }
 # route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs (and
 # those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP), flow
-# MIPs that waited in the heap and nodes put back with their own bound (routebb.py)
+# MIPs that waited in the heap, nodes put back with their own bound and children pruned by
+# their parent's duals (routebb.py)
 COUNTS = (
     "nodes",
     "lps",
@@ -52,6 +53,7 @@ COUNTS = (
     "compact_skipped",
     "flow_waiting",
     "requeued",
+    "dual_pruned",
 )
 
 

@@ -8,6 +8,7 @@ branching with the flow at its leaves (the default) ends at brute force's optimu
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import highspy
@@ -128,12 +129,14 @@ def test_waiting_flow_mips_and_requeued_leaves_are_exercised(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     """With every leaf sent to the flow, some flow MIP waits in the heap behind its flow LP's
-    bound and some route-integral node goes back with its own bound (routebb.py; the exactness
-    of those solves is checked by test_route_branching_with_the_flow_is_exact)."""
+    bound, some route-integral node goes back with its own bound and some child is pruned by
+    its parent's duals (routebb.py; the exactness of those solves is checked by
+    test_route_branching_with_the_flow_is_exact and the failing-MIP test below)."""
     monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
     infos = [milp.solve(tiny(s), Budget(time_limit=60)).info for s in SLEW]
     assert sum(int(i["flow_waiting"]) for i in infos) > 0  # type: ignore[call-overload]
     assert sum(int(i["requeued"]) for i in infos) > 0  # type: ignore[call-overload]
+    assert sum(int(i["dual_pruned"]) for i in infos) > 0  # type: ignore[call-overload]
 
 
 @pytest.mark.parametrize("seed", SLEW)
@@ -158,3 +161,49 @@ def test_failing_flow_mips_never_claim_a_wrong_optimum(
     assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
     if res.status == "optimal":
         assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
+
+
+@pytest.mark.parametrize("seed", SLEW[:4])
+def test_flow_lp_bound_is_the_unscaled_lp(seed: int) -> None:
+    """RouteFixed.flow_lp hands HiGHS the costs scaled to at most 1 and reports the bound in
+    the master's units: it equals the flow LP solved on the plain costs, at every leaf."""
+    pr = tiny(seed)
+    md = build_model(pr)
+    c = md.c_reward - (0.5 * md.c_time if md.rate else 0.0)
+    rf = leafsolve.RouteFixed(md, Budget(), True, {"flow_lps": 0, "flow_pruned": 0})
+    rf.set_objective(c)
+    la = md.leaf_agent
+    routes = [np.flatnonzero((la == a) & (md.ub[md.z0 : md.y0] > 0)) for a in range(pr.n_agents)]
+    for combo in itertools.product(*routes):
+        combo = tuple(int(j) for j in combo)
+        lp, _ = _solve(LeafFlow(md, combo), c, False)
+        b, pend = rf.flow_lp(combo, math.inf, -math.inf, 1e-6, 1e-12)
+        assert pend is not None and pend.scale > 0
+        assert b == pytest.approx(lp, rel=1e-7, abs=1e-12)
+
+
+@pytest.mark.parametrize("seed", SLEW[:5])
+def test_dual_bounds_of_children_bound_their_lps(seed: int) -> None:
+    """routebb's weak-duality bound of a child node, from the row duals of the root LP, of a
+    leaf's LP or of random multipliers, is at least the child's own LP value (HiGHS)."""
+    md = build_model(tiny(seed))
+    rb = routebb.RouteBranching(md, Budget())
+    rb.set_objective(md.c_reward)
+    n_ag = md.problem.n_agents
+    la = md.leaf_agent
+    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.zub > 0))] for a in range(n_ag)]
+    kids = [tuple(r) for r in itertools.product(*routes)]  # every leaf
+    kids += [(j,) + (-1,) * (n_ag - 1) for j in routes[0]]  # agent 0's routes fixed only
+    b0, _ = rb._lp((-1,) * n_ag, math.inf)
+    ys = [rb._duals()]
+    rb._lp(kids[0], math.inf)
+    ys.append(rb._duals())
+    rng = np.random.default_rng(seed)
+    ys.append(rng.normal(0.0, 0.1, len(ys[0])))
+    lps = np.array([rb._lp(k, math.inf)[0] for k in kids])
+    for y in ys:
+        db = rb._dual_bounds(y, kids)
+        ok = np.isinf(lps) & (lps < 0) | (db >= lps - 1e-9 * np.maximum(1.0, np.abs(lps)))
+        assert np.all(ok)
+    # at the root's own duals the bound of the root's children is at most the root LP + slack
+    assert rb._dual_bounds(ys[0], [(-1,) * n_ag])[0] == pytest.approx(b0, rel=1e-6, abs=1e-9)

@@ -42,6 +42,7 @@ class Pending:
     highs: highspy.Highs
     const: float
     bound: float
+    scale: float  # the costs HiGHS holds are c / scale
 
 
 class RouteFixed:
@@ -189,19 +190,22 @@ class RouteFixed:
         ``inc`` or the LP did not finish (then the bound is infinite)."""
         lf = LeafFlow(self.md, combo)
         cost, const = lf.cost(self.c)
+        # costs scaled to at most 1: IPX's stopping test is absolute in them (they are ~3e-3
+        # on paper-4a-h3-slew-rate), 10-20 % fewer iterations (exact-tried.md, sixth session)
+        scale = float(np.abs(cost).max(initial=0.0)) or 1.0
         h = configured(self.budget, True)
         h.setOptionValue("solver", "ipm")
-        pass_model(h, lf.rows, cost, np.ones(lf.n))
+        pass_model(h, lf.rows, cost / scale, np.ones(lf.n))
         limit(h, deadline)
         run(h)
         self.stats["flow_lps"] += 1
         if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
             return math.inf, None
-        b = float(h.getInfo().objective_function_value) + const
+        b = float(h.getInfo().objective_function_value) * scale + const
         if b <= inc + gap_tolerance(b, rel_gap, abs_gap):
             self.stats["flow_pruned"] += 1
             return b, None
-        return b, Pending(combo, lf, h, const, b)
+        return b, Pending(combo, lf, h, const, b, scale)
 
     def flow_mip(
         self, pend: Pending, deadline: float, rel_gap: float, abs_gap: float
@@ -218,7 +222,7 @@ class RouteFixed:
         integral = (np.arange(lf.n) < lf.nx).astype(np.uint8)  # kInteger = 1 for x only
         h.changeColsIntegrality(lf.n, np.arange(lf.n, dtype=np.int32), integral)
         h.setOptionValue("mip_rel_gap", rel_gap)
-        h.setOptionValue("mip_abs_gap", abs_gap)
+        h.setOptionValue("mip_abs_gap", abs_gap / pend.scale)
         limit(h, deadline, mip=True)
         run(h)
         self.stats["mips"] += 1
@@ -229,7 +233,7 @@ class RouteFixed:
             if not self.feasible(vals):
                 vals = None
         val = float(self.c @ vals) if vals is not None else -math.inf
-        bnd = float(info.mip_dual_bound) + pend.const
+        bnd = float(info.mip_dual_bound) * pend.scale + pend.const
         if not math.isfinite(bnd):
             bnd = math.inf
         return val, min(bnd, pend.bound), vals

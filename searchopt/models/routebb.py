@@ -64,6 +64,7 @@ class RouteBranching:
             "compact_skipped": 0,
             "flow_waiting": 0,
             "requeued": 0,
+            "dual_pruned": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
@@ -112,7 +113,7 @@ class RouteBranching:
         # that bound before any leaf solve. Both are keyed by minus a serial number in the
         # entry's third place (the branching children's entries there are >= 0)
         waiting: dict[int, Pending] = {}
-        known: dict[int, tuple[float, Array]] = {}
+        known: dict[int, tuple[float, Array, Array]] = {}
         n_ag = md.problem.n_agents
         heap: list[tuple[float, int, int, tuple[int, ...]]] = [(-math.inf, 0, 0, (-1,) * n_ag)]
         count, timed_out = 0, False
@@ -146,7 +147,12 @@ class RouteBranching:
                 timed_out = timed_out or bnd > inc + tol(bnd)
                 continue
             again = key in known  # (counted as a node when it was first solved)
-            b, v = known.pop(key) if again else self._lp(fix, deadline)
+            y: Array | None = None  # the node LP's row duals, fetched when needed
+            v: Array | None
+            if again:
+                b, v, y = known.pop(key)
+            else:
+                b, v = self._lp(fix, deadline)
             if v is None:
                 if b == math.inf:  # the LP hit the time limit: keep the parent's bound
                     heapq.heappush(heap, (nb, depth, count, fix))
@@ -191,7 +197,7 @@ class RouteBranching:
                     # solve (exact-tried.md, sixth session)
                     count += 1
                     self.stats["requeued"] += 1
-                    known[-count] = (b, v)
+                    known[-count] = (b, v, self._duals() if y is None else y)
                     heapq.heappush(heap, (-b, depth, -count, fix))
                     continue
                 if combo in (pw.combo for pw in waiting.values()):
@@ -225,15 +231,24 @@ class RouteBranching:
                     continue
             # branch on the free agent whose route is the most fractional
             a = min(free, key=lambda a: (float(np.max(z[la == a])), a))
-            for j in np.flatnonzero(la == a):
-                if self.zub[j] <= 0:
-                    continue
-                count += 1
+            js = [int(j) for j in np.flatnonzero(la == a) if self.zub[j] > 0]
+            kids = []
+            for j in js:
                 f2 = list(fix)
-                f2[a] = int(j)
+                f2[a] = j
+                kids.append(tuple(f2))
+            keys = np.full(len(js), b)
+            if self.flow:  # under slew: the children's weak-duality bounds from this LP's duals
+                keys = np.minimum(keys, self._dual_bounds(self._duals() if y is None else y, kids))
+            for j, f2t, kb in zip(js, kids, keys, strict=True):
+                count += 1
+                if kb <= inc + tol(kb):
+                    closed = max(closed, float(kb))
+                    self.stats["dual_pruned"] += 1
+                    continue
                 # children inherit the parent bound; deeper first (the key is minus the depth),
                 # then the LP's favourite route
-                heapq.heappush(heap, (-b, depth - 1, count + int(1e6 * (1 - z[j])), tuple(f2)))
+                heapq.heappush(heap, (-kb, depth - 1, count + int(1e6 * (1 - z[j])), f2t))
         bound = max([inc, closed] + [-h[0] for h in heap if h[0] != -math.inf])
         if heap and heap[0][0] == -math.inf:
             bound = math.inf
@@ -248,6 +263,30 @@ class RouteBranching:
     def _round(self, v: Array) -> Array:
         out = v.copy()
         out[self.intk] = np.round(out[self.intk])
+        return out
+
+    def _duals(self) -> Array:
+        """Row duals of the node LP last solved."""
+        return np.asarray(self.lp.getSolution().row_dual, float)
+
+    def _dual_bounds(self, y: Array, kids: list[tuple[int, ...]]) -> Array:
+        """Upper bounds of the node LPs of ``kids`` (route tuples) from row duals y of any LP of
+        the same rows (weak duality): for lo <= A v <= hi and l <= v <= u,
+        c.v <= sum_i y_i (hi_i if y_i > 0 else lo_i) + sum_j max(d_j l_j, d_j u_j),
+        d = c - A'y; a dual whose row side is infinite is set to 0 (the bound stays valid)."""
+        f, md = self.fixed, self.md
+        y = np.where((y > 0) & np.isfinite(f.hi) | (y < 0) & np.isfinite(f.lo), y, 0.0)
+        rhs = np.where(y > 0, f.hi, 0.0) + np.where(y < 0, f.lo, 0.0)
+        d = self.c - f.a.T @ y
+        ub = md.ub.astype(float)
+        rest = np.ones(md.n, bool)
+        rest[md.z0 : md.y0] = False
+        base = float(y @ rhs) + float(np.maximum(d[rest] * ub[rest], 0.0).sum())
+        dz = d[md.z0 : md.y0]
+        out = np.empty(len(kids))
+        for k, fx in enumerate(kids):
+            lo, hi = f.zbounds(fx)
+            out[k] = base + float(np.maximum(dz * lo, dz * hi).sum())
         return out
 
     def _lp(self, fix: tuple[int, ...], deadline: float) -> tuple[float, Array | None]:
