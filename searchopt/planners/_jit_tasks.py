@@ -9,6 +9,9 @@ order, so the candidates, their order and their coverage are the same:
 * particles in a FOV: ``(p - q)_x^2 + (p - q)_y^2 <= (r + TOL)^2`` at the slot's epoch, live
   particles only (the bin indices of looks.py only choose which pairs get that test; here a
   local grid of buckets of side r_fov around the UAV does).
+
+:func:`cloud_sums` gives the decoupled planner the sums of ``HorizonProblem.cloud_centres``
+(einsum's running sum over a track's particles, in particle order).
 """
 
 from __future__ import annotations

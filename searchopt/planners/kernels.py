@@ -35,7 +35,8 @@ def compiled() -> ModuleType:
 
 
 def compiled_tasks() -> ModuleType:
-    """The compiled task builder of one route (``path_tasks``): module :mod:`._jit_tasks`."""
+    """The compiled task builder of one route (``path_tasks``) and the cloud centres' sums
+    (``cloud_sums``): module :mod:`._jit_tasks`."""
     from . import _jit_tasks
 
     return _jit_tasks
