@@ -42,8 +42,9 @@ BACKENDS: dict[str, Any] = {
 }
 # route branching's work (the last run): node LPs, route-fixed MIPs, sequence-flow LPs (and
 # those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP), flow
-# MIPs that waited in the heap, nodes put back with their own bound and children pruned by
-# their parent's duals (routebb.py)
+# MIPs that waited in the heap, nodes put back with their own bound, children pruned by their
+# parent's duals, leaves not pushed because their route-fixed problem is solved or waiting
+# (routebb.py)
 COUNTS = (
     "nodes",
     "lps",
@@ -54,6 +55,7 @@ COUNTS = (
     "flow_waiting",
     "requeued",
     "dual_pruned",
+    "leaf_skipped",
 )
 
 

@@ -129,14 +129,16 @@ def test_waiting_flow_mips_and_requeued_leaves_are_exercised(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     """With every leaf sent to the flow, some flow MIP waits in the heap behind its flow LP's
-    bound, some route-integral node goes back with its own bound and some child is pruned by
-    its parent's duals (routebb.py; the exactness of those solves is checked by
-    test_route_branching_with_the_flow_is_exact and the failing-MIP test below)."""
+    bound, some route-integral node goes back with its own bound, some child is pruned by its
+    parent's duals and some leaf is not pushed, its problem solved or waiting (routebb.py; the
+    exactness of those solves is checked by test_route_branching_with_the_flow_is_exact and
+    the failing-MIP test below)."""
     monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
     infos = [milp.solve(tiny(s), Budget(time_limit=60)).info for s in SLEW]
     assert sum(int(i["flow_waiting"]) for i in infos) > 0  # type: ignore[call-overload]
     assert sum(int(i["requeued"]) for i in infos) > 0  # type: ignore[call-overload]
     assert sum(int(i["dual_pruned"]) for i in infos) > 0  # type: ignore[call-overload]
+    assert sum(int(i["leaf_skipped"]) for i in infos) > 0  # type: ignore[call-overload]
 
 
 @pytest.mark.parametrize("seed", SLEW)

@@ -65,6 +65,7 @@ class RouteBranching:
             "flow_waiting": 0,
             "requeued": 0,
             "dual_pruned": 0,
+            "leaf_skipped": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
@@ -240,9 +241,18 @@ class RouteBranching:
             keys = np.full(len(js), b)
             if self.flow:  # under slew: the children's weak-duality bounds from this LP's duals
                 keys = np.minimum(keys, self._dual_bounds(self._duals() if y is None else y, kids))
+            waits = {pw.combo for pw in waiting.values()}
             for j, f2t, kb in zip(js, kids, keys, strict=True):
                 count += 1
-                if kb <= inc + tol(kb):
+                if self.flow and f2t in waits:  # the waiting flow MIP's entry carries its bound
+                    self.stats["leaf_skipped"] += 1
+                    continue
+                sb = seen.get(f2t, math.inf) if self.flow else math.inf
+                if math.isfinite(sb) and sb <= inc + tol(sb):
+                    closed = max(closed, sb)  # solved already (a heuristic leaf solve)
+                    self.stats["leaf_skipped"] += 1
+                    continue
+                if math.isfinite(kb) and kb <= inc + tol(kb):
                     closed = max(closed, float(kb))
                     self.stats["dual_pruned"] += 1
                     continue
