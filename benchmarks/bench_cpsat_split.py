@@ -29,7 +29,7 @@ from record import machine, write
 
 from searchopt.budget import Budget
 from searchopt.looks import build_looks
-from searchopt.models import common, cpsat, milp
+from searchopt.models import common, cpsat, jointmodel, milp
 from searchopt.problem import HorizonProblem
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,7 +44,7 @@ def split(pr: HorizonProblem, budget: Budget, first_looks: bool = False) -> dict
     t.append(time.perf_counter())
     start = common.warm_start(pr, lt)
     t.append(time.perf_counter())
-    md = common.build_model(pr, lt)
+    md = jointmodel.build_model(pr, lt)
     t.append(time.perf_counter())
     backend = cpsat.CpsatBackend(md, budget, md.encode(start), first_looks=first_looks)
     t.append(time.perf_counter())

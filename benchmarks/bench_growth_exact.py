@@ -30,8 +30,8 @@ from searchopt.budget import Budget
 from searchopt.library import scenario_problem
 from searchopt.looks import build_looks
 from searchopt.models import cpsat, milp
-from searchopt.models.common import build_model
 from searchopt.models.cpsat import CpsatBackend
+from searchopt.models.jointmodel import build_model
 from searchopt.models.routebb import RouteBranching
 from searchopt.problem import HorizonProblem
 

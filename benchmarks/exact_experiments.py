@@ -29,7 +29,8 @@ from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.looks import build_looks
 from searchopt.models import milp
-from searchopt.models.common import ModelData, Row, U, build_model, route_looks, warm_start
+from searchopt.models.common import warm_start
+from searchopt.models.jointmodel import ModelData, Row, U, build_model, route_looks
 from searchopt.models.routebb import RouteBranching
 from searchopt.models.seqbound import SequenceBound
 from searchopt.problem import HorizonProblem

@@ -10,7 +10,8 @@ import pytest
 
 from searchopt.budget import ABS_GAP, REL_GAP, STALL_ROUNDS, Budget, gap_closed
 from searchopt.models import cpsat, milp
-from searchopt.models.common import Master, T, build_model, optimise
+from searchopt.models.common import Master, optimise
+from searchopt.models.jointmodel import T, build_model
 from searchopt.problem import HorizonProblem
 
 from .helpers import tiny_problem

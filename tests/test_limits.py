@@ -12,7 +12,7 @@ import pytest
 from searchopt import limits, schema
 from searchopt.cli import main
 from searchopt.looks import build_looks
-from searchopt.models.common import build_model
+from searchopt.models.jointmodel import build_model
 from searchopt.problem import HorizonProblem
 
 from .conftest import make_problem

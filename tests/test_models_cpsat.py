@@ -10,16 +10,16 @@ import pytest
 
 from searchopt.budget import Budget
 from searchopt.looks import build_looks
-from searchopt.models import bruteforce, common, cpsat
+from searchopt.models import bruteforce, common, cpsat, jointmodel
 from searchopt.problem import HorizonProblem
 
 INST = Path(__file__).resolve().parents[1] / "models" / "instances"
 
 
-def _chain(pr: HorizonProblem, budget: Budget) -> tuple[common.ModelData, cpsat.CpsatBackend]:
+def _chain(pr: HorizonProblem, budget: Budget) -> tuple[jointmodel.ModelData, cpsat.CpsatBackend]:
     lt = build_looks(pr)
     start = common.warm_start(pr, lt)
-    md = common.build_model(pr, lt)
+    md = jointmodel.build_model(pr, lt)
     return md, cpsat.CpsatBackend(md, budget, md.encode(start))
 
 
@@ -28,11 +28,11 @@ def test_rounding_bound_counts_each_integer_group_value() -> None:
     and the bound it gives still covers the brute-force optimum."""
     pr = HorizonProblem.load(INST / "tiny-1a-h3-falloff-reward.json")
     md, be = _chain(pr, Budget(time_limit=30))
-    n_t = int(np.sum(md.kind == common.T))
+    n_t = int(np.sum(md.kind == jointmodel.T))
     assert n_t > 0
     c = md.c_reward
     be.set_objective(c)
-    sc = be.S * c[md.kind != common.T]
+    sc = be.S * c[md.kind != jointmodel.T]
     assert be.err == pytest.approx(np.maximum(sc - np.rint(sc), 0.0).sum() + n_t)
     res = cpsat.solve(pr, Budget(time_limit=30))
     assert res.info["rounding_error_bound"] >= n_t / res.info["scale"]
@@ -59,7 +59,7 @@ def test_integer_rows_only_without_t() -> None:
     """Constant P_D: no T variables, so E is the coefficient rounding alone (no unit added)."""
     pr = HorizonProblem.load(INST / "tiny-2a-h1-rate.json")
     md, be = _chain(pr, Budget(time_limit=30))
-    assert not np.any(md.kind == common.T)
+    assert not np.any(md.kind == jointmodel.T)
     be.set_objective(md.c_reward)
     sc = be.S * md.c_reward
     assert be.err == pytest.approx(np.maximum(sc - np.rint(sc), 0.0).sum())

@@ -8,7 +8,7 @@ import pytest
 
 from searchopt.budget import Budget
 from searchopt.looks import build_looks
-from searchopt.models import bruteforce, common, cpsat
+from searchopt.models import bruteforce, common, cpsat, jointmodel
 from searchopt.models.cpsat_cuts import first_look_rows
 from searchopt.planners.gbmps import plan_gbmps
 
@@ -18,13 +18,13 @@ from .test_models_exact import SEEDS, tiny
 MULTI = [s for s in SEEDS if tiny(s).n_agents >= 2 and tiny(s).sensor.constant_pd][:12]
 
 
-def _holds(rows: list[common.Row], v: np.ndarray) -> bool:
+def _holds(rows: list[jointmodel.Row], v: np.ndarray) -> bool:
     return all(float(c @ v[i]) <= hi + 1e-9 for i, c, _, hi in rows)
 
 
 def test_rows_exist_on_the_test_instances() -> None:
     """Not vacuous: most of the multi-agent tiny instances get J10 rows and f variables."""
-    n = [first_look_rows(common.build_model(tiny(s))).n_f for s in MULTI]
+    n = [first_look_rows(jointmodel.build_model(tiny(s))).n_f for s in MULTI]
     assert len(MULTI) >= 8 and sum(k > 0 for k in n) >= len(MULTI) // 2
 
 
@@ -32,7 +32,7 @@ def test_rows_exist_on_the_test_instances() -> None:
 def test_rows_hold_for_plans_and_cpsat_agrees(seed: int) -> None:
     pr = tiny(seed)
     lt = build_looks(pr)
-    md = common.build_model(pr, lt)
+    md = jointmodel.build_model(pr, lt)
     fl = first_look_rows(md)
     best = bruteforce.solve(pr)
     plans = [best.plan, plan_gbmps(pr, "coupled", lt), plan_gbmps(pr, "decoupled", lt)]
@@ -59,7 +59,7 @@ def test_a_mixed_route_lp_point_is_cut() -> None:
     not looking; J10 caps u_g1 by agent 0's routes that see g (checked on a 2-agent instance:
     some row has a fractional-route point violating it that satisfies J4 and J9)."""
     pr = tiny_problem(3, agents=2, horizon=2, slew=None, objective="reward", moving=False)
-    md = common.build_model(pr)
+    md = jointmodel.build_model(pr)
     fl = first_look_rows(md)
     if not fl.rows:
         pytest.skip("no J10 row on this instance")

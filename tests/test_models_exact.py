@@ -6,7 +6,7 @@ import pytest
 
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, cpsat, milp, routebb, sequential
-from searchopt.models.common import build_model
+from searchopt.models.jointmodel import build_model
 from searchopt.planners.gbmps import solve_gbmps
 from searchopt.registry import Budget
 

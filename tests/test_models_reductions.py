@@ -13,7 +13,7 @@ import pytest
 
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, milp
-from searchopt.models.common import U, build_model
+from searchopt.models.jointmodel import U, build_model
 from searchopt.models.routebb import RouteBranching
 from searchopt.plan import AgentPlan, Plan
 from searchopt.registry import Budget

@@ -15,7 +15,7 @@ import pytest
 
 from searchopt.budget import Budget
 from searchopt.models import bruteforce, milp
-from searchopt.models.common import build_model
+from searchopt.models.jointmodel import build_model
 from searchopt.models.seqbound import SequenceBound, applies
 from searchopt.sensor import log_miss
 

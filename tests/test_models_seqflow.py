@@ -18,7 +18,7 @@ import pytest
 from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, leafsolve, milp, routebb
-from searchopt.models.common import build_model
+from searchopt.models.jointmodel import build_model
 from searchopt.models.seqflow import LeafFlow, _far_pairs
 
 from .test_models_exact import tiny

@@ -9,7 +9,8 @@ from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.looks import build_looks
 from searchopt.models import cpsat, milp
-from searchopt.models.common import Event, Master, build_model, optimise, warm_start
+from searchopt.models.common import Event, Master, optimise, warm_start
+from searchopt.models.jointmodel import build_model
 
 from .helpers import tiny_problem
 

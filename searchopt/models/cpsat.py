@@ -1,6 +1,6 @@
 """Joint model of all agents in OR-Tools CP-SAT, integer-scaled (models/README.md, "CP-SAT").
 
-Same variables and rows as the MILP (:mod:`searchopt.models.common`). x, z, y and u are
+Same variables and rows as the MILP (:mod:`searchopt.models.jointmodel`). x, z, y and u are
 Booleans (u is integral at an optimum, README proof 1); a varying-P_D group value t_g becomes the
 integer T_g = S t_g and its cut rows are rounded *outwards* (coefficients of x up, right-hand side
 up), so the scaled model stays a relaxation. Objective coefficients are rounded to the nearest
@@ -26,8 +26,9 @@ from .. import interrupt
 from ..budget import Budget
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Event, Master, ModelData, Row, T, U, solve_exact
+from .common import Event, Master, solve_exact
 from .cpsat_cuts import FirstLooks, first_look_rows
+from .jointmodel import ModelData, Row, T, U
 
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
@@ -73,7 +74,7 @@ class CpsatBackend:
     The model is written straight into the proto, not through CpModel's expression API (which
     cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md):
     the variables and the decision strategy as compact proto text in one parse, the rows into
-    the repeated fields. Variable j of :class:`~searchopt.models.common.ModelData` is proto
+    the repeated fields. Variable j of :class:`~searchopt.models.jointmodel.ModelData` is proto
     variable j; with ``first_looks`` the J10 rows' f variables follow (:mod:`.cpsat_cuts`,
     opt-in: slower in CP-SAT although its LP is tighter).
     """

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .common import ModelData, Row, U, route_looks
+from .jointmodel import ModelData, Row, U, route_looks
 
 Array = np.ndarray
 

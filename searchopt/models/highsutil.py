@@ -16,7 +16,7 @@ import scipy.sparse as sp
 
 from .. import interrupt
 from ..budget import Budget
-from .common import ModelData, Row, X, Z
+from .jointmodel import ModelData, Row, X, Z
 
 Array = np.ndarray
 INF = highspy.kHighsInf

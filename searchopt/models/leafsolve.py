@@ -20,8 +20,8 @@ import scipy.sparse as sp
 
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
-from .common import ModelData, X, Z
 from .highsutil import configured, joint, limit, matrix, option, pass_model, run
+from .jointmodel import ModelData, X, Z
 from .seqflow import LeafFlow
 
 Array = np.ndarray

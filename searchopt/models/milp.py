@@ -1,6 +1,6 @@
 """Joint MILP of all agents in Pyomo (models/README.md, "Joint model" J1-J7).
 
-The sparse model of :mod:`searchopt.models.common` becomes a Pyomo ``ConcreteModel`` with one
+The sparse model of :mod:`searchopt.models.jointmodel` becomes a Pyomo ``ConcreteModel`` with one
 indexed binary and one indexed continuous variable and a ``ConstraintList`` of
 ``LinearExpression`` rows (no expression trees are generated, which keeps the build fast).
 HiGHS through Pyomo's persistent APPSI interface is the default: Dinkelbach steps change only the
@@ -26,7 +26,8 @@ from ..evaluate import evaluate
 from ..looks import build_looks
 from ..problem import HorizonProblem
 from ..result import SolveResult
-from .common import Master, ModelData, Row, X, Z, build_model, solve_exact, warm_start
+from .common import Master, solve_exact, warm_start
+from .jointmodel import ModelData, Row, X, Z, build_model
 from .routebb import RouteBranching
 
 Array = np.ndarray

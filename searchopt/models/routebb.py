@@ -23,8 +23,9 @@ import numpy as np
 
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
-from .common import Event, Master, ModelData, Row, X, Z
+from .common import Event, Master
 from .highsutil import joint, limit, matrix, new_highs, option, run
+from .jointmodel import ModelData, Row, X, Z
 from .leafsolve import Pending, RouteFixed
 from .seqbound import SequenceBound, applies
 

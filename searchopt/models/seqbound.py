@@ -39,7 +39,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .. import interrupt
-from .common import ModelData, T, U, Z
+from .jointmodel import ModelData, T, U, Z
 
 Array = np.ndarray
 INF = highspy.kHighsInf

@@ -38,7 +38,7 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import ArrayLike
 
-from .common import ModelData, Row, U
+from .jointmodel import ModelData, Row, U
 
 Array = np.ndarray
 EXPLICIT = 1  # gaps (periods) with explicit arcs; larger gaps go through the hubs
