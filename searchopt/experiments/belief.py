@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from . import stats
+from .analysis import _settings
 from .report import Section
 
 FACTOR = "override.target.truth_in_cell"
@@ -29,8 +30,6 @@ def applies(tasks: pd.DataFrame) -> bool:
 def discretisation_frame(mission: pd.DataFrame, tasks: pd.DataFrame) -> pd.DataFrame:
     """Per setting (every factor but the truth placement and the seed), planner and M: the
     detected fraction in each arm over the seeds both ran, and the paired difference."""
-    from .analysis import _settings  # analysis imports this module
-
     # the setting of a pair: every factor but the truth placement (and planner, M, seed)
     t = tasks.rename(columns={"id": "task_id"})
     t = t.assign(setting=_settings(tasks.drop(columns=FACTOR)))

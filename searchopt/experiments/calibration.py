@@ -24,6 +24,7 @@ import numpy as np
 import pandas as pd
 
 from . import stats
+from .pairs import paired_diffs
 from .report import Figure, Section
 
 # Collins, Riehl & Vegdahl (2007): Table 1 mean T* (s) per M, Table 2 final CDP at M = 4
@@ -68,8 +69,6 @@ def fit_frame(mi: pd.DataFrame, cdp: pd.DataFrame | None) -> pd.DataFrame:
     mi = mi.copy()
     if cdp is not None and len(cdp):
         mi["model_rmst"] = mi["task_id"].map(model_rmst(cdp))
-    from .pairs import paired_diffs  # pairs imports analysis, which imports this module
-
     # decoupled - coupled at M = 4, paired by seed
     paired = paired_diffs(mi[mi["agents"] == 4], "coupled").set_index(["setting", "planner"])
     rows = []

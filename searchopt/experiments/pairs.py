@@ -18,7 +18,8 @@ import numpy as np
 import pandas as pd
 
 from . import stats
-from .analysis import JOINT, _fig, _plt, _pm, _with_factors, gap_frame
+from .analysis import _fig, _plt, _pm, _with_factors
+from .gaps import JOINT, gap_frame
 from .report import Section
 
 REFERENCE = "coupled"  # the paper's best heuristic: what an exact planner has to beat
@@ -156,7 +157,7 @@ def gap_by_run(gf: pd.DataFrame, heuristics: list[str]) -> pd.DataFrame:
 
     The instances of one run (its planning calls) are not independent, so the interval is taken
     over runs: each run's mean gap is one observation (the mean itself weighs every instance).
-    ``gf`` is :func:`~.analysis.gap_frame` with the task factors setting, planner, agents.
+    ``gf`` is :func:`~.gaps.gap_frame` with the task factors setting, planner, agents.
     """
     p = gf[gf["proven"]]
     rows = []

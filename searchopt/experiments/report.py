@@ -1,10 +1,11 @@
 """``searchopt report STORE --out DIR``: report.md and one self-contained report.html.
 
-The report holds the sections the store's kind allows (analysis in :mod:`.analysis`): paper
-Tables 1-2 with 95% CIs and Kaplan-Meier restricted means, CDP(t) curves, the calibration of the
-belief (mission); optimality gaps and their parts (gap); the solver comparison (gap, solvers);
-and provenance. Plots are PNGs, written beside report.md and embedded in report.html as base64,
-so the HTML opens with no network and references no URL.
+The report holds the sections the store's kind allows (computed in :mod:`.analysis`,
+:mod:`.mission`, :mod:`.gaps` and :mod:`.comparison`): paper Tables 1-2 with 95% CIs and
+Kaplan-Meier restricted means, CDP(t) curves, the calibration of the belief (mission); optimality
+gaps and their parts (gap); the solver comparison (gap, solvers); and provenance. Plots are PNGs,
+written beside report.md and embedded in report.html as base64, so the HTML opens with no network
+and references no URL.
 """
 
 from __future__ import annotations
@@ -155,7 +156,7 @@ def _atomic(path: Path, write: Callable[[str], object]) -> None:
 
 def build(tables: dict[str, pd.DataFrame]) -> tuple[str, list[Section]]:
     """The report's title and sections from the store's tables."""
-    from . import analysis, pairs
+    from . import analysis, comparison, gaps, mission, pairs
 
     meta = dict(zip(tables["meta"]["key"], tables["meta"]["value"], strict=True))
     kind = meta.get("kind", "?")
@@ -163,13 +164,13 @@ def build(tables: dict[str, pd.DataFrame]) -> tuple[str, list[Section]]:
     sections: list[Section] = [analysis.overview(tables, meta)]
     extra: Section | None = None  # the paired comparisons (pairs.py), where the store has them
     if kind == "mission":
-        sections += analysis.mission_sections(tables)
+        sections += mission.mission_sections(tables)
         extra = pairs.mission_pairs(tables)
     elif kind == "gap":
-        sections += analysis.gap_sections(tables)
+        sections += gaps.gap_sections(tables)
         extra = pairs.gap_run_section(tables)
     elif kind == "solvers":
-        sections += analysis.solver_sections(tables)
+        sections += comparison.solver_sections(tables)
     if extra is not None:
         sections.append(extra)
     sections.append(analysis.provenance(tables, meta))
