@@ -7,7 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from searchopt.cli import _usable, main
+from searchopt.cli import main
+from searchopt.cli_commands import _usable
 from searchopt.registry import PLANNERS, SOLVERS, solver_names
 
 from .helpers import assert_bad, run, run_json
