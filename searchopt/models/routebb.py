@@ -20,11 +20,12 @@ import time
 
 import highspy
 import numpy as np
+import scipy.sparse as sp
 
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Event, Master
-from .highsutil import joint, limit, matrix, new_highs, option, run
+from .highsutil import INF, joint, limit, matrix, new_highs, option, run
 from .jointmodel import ModelData, Row, X, Z
 from .leafsolve import Pending, RouteFixed
 from .seqbound import SequenceBound, applies
@@ -33,6 +34,7 @@ Array = np.ndarray
 INT_TOL = 1e-6
 HEURISTIC_SHARE = 0.2
 SEQ_MIP_S = 5.0
+DEAD_ROUNDS = 20  # rounds of the forced-zero rule (:meth:`RouteBranching._dead`)
 # (names the tests and benchmarks use)
 _matrix, _new_highs = matrix, new_highs
 
@@ -77,6 +79,10 @@ class RouteBranching:
         self.zub = md.ub[md.z0 : md.y0].astype(float)
         self.intk = np.isin(md.kind, (X, Z))
         self.events: list[Event] = []
+        # under the flow: the column bounds the node LP holds (route bounds and the columns
+        # they force to 0, :meth:`_dead`); the positive and negative parts of the rows
+        self.cur = (np.zeros(md.n), md.ub.astype(float))
+        self.parts: tuple[sp.csr_matrix, sp.csr_matrix] | None = None
 
     # ---- Backend ---------------------------------------------------------------------------
     def set_objective(self, c: Array) -> None:
@@ -92,6 +98,7 @@ class RouteBranching:
         a, lo, hi = matrix(rows, self.md.n)
         self.lp.addRows(a.shape[0], lo, hi, a.nnz, a.indptr[:-1], a.indices, a.data)
         self.fixed.add_rows(a, lo, hi)
+        self.parts = None
 
     def solve(
         self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
@@ -285,26 +292,61 @@ class RouteBranching:
         the same rows (weak duality): for lo <= A v <= hi and l <= v <= u,
         c.v <= sum_i y_i (hi_i if y_i > 0 else lo_i) + sum_j max(d_j l_j, d_j u_j),
         d = c - A'y; a dual whose row side is infinite is set to 0 (the bound stays valid)."""
-        f, md = self.fixed, self.md
+        f = self.fixed
         y = np.where((y > 0) & np.isfinite(f.hi) | (y < 0) & np.isfinite(f.lo), y, 0.0)
         rhs = np.where(y > 0, f.hi, 0.0) + np.where(y < 0, f.lo, 0.0)
         d = self.c - f.a.T @ y
-        ub = md.ub.astype(float)
-        rest = np.ones(md.n, bool)
-        rest[md.z0 : md.y0] = False
-        base = float(y @ rhs) + float(np.maximum(d[rest] * ub[rest], 0.0).sum())
-        dz = d[md.z0 : md.y0]
         out = np.empty(len(kids))
-        for k, fx in enumerate(kids):
-            lo, hi = f.zbounds(fx)
-            out[k] = base + float(np.maximum(dz * lo, dz * hi).sum())
+        for k, fx in enumerate(kids):  # with the child's node LP bounds (:meth:`_lp`)
+            cl, cu = self._bounds(fx)
+            out[k] = float(y @ rhs) + float(np.maximum(d * cl, d * cu).sum())
         return out
+
+    def _bounds(self, fix: tuple[int, ...]) -> tuple[Array, Array]:
+        """Column bounds of the node LP of ``fix`` under the flow: the route bounds, and 0 on
+        the columns they force to 0 (:meth:`_dead`)."""
+        md = self.md
+        cl, cu = np.zeros(md.n), md.ub.astype(float)
+        cl[md.z0 : md.y0], cu[md.z0 : md.y0] = self.fixed.zbounds(fix)
+        cu[self._dead(cl, cu)] = 0.0
+        return cl, cu
+
+    def _dead(self, cl: Array, cu: Array) -> Array:
+        """Columns at lower bound 0 that the rows force to 0 under the bounds cl <= v <= cu (a
+        row lo <= A v <= hi whose least activity is hi: every column of a positive coefficient
+        sits at its lower bound, of a negative one at its upper bound; alike for lo), by rounds
+        of that rule: they are 0 in every feasible point, so fixing them leaves the node LP
+        unchanged, and the dual simplex skips them (exact-tried.md, seventh session)."""
+        f = self.fixed
+        if self.parts is None:
+            self.parts = (f.a.maximum(0).tocsr(), f.a.minimum(0).tocsr())
+        ap, am = self.parts
+        fin_hi, fin_lo = np.isfinite(f.hi) & (f.hi < INF), np.isfinite(f.lo) & (f.lo > -INF)
+        dead = np.zeros(len(cl), bool)
+        cu = cu.copy()
+        for _ in range(DEAD_ROUNDS):
+            tight_hi = fin_hi & (f.hi - (ap @ cl + am @ cu) <= 0.0)
+            tight_lo = fin_lo & (ap @ cu + am @ cl - f.lo <= 0.0)
+            hit = (ap.T @ tight_hi.astype(float) > 0) | (am.T @ tight_lo.astype(float) < 0)
+            new = hit & (cl == 0) & (cu > 0)
+            if not new.any():
+                break
+            dead |= new
+            cu[new] = 0.0
+        return dead
 
     def _lp(self, fix: tuple[int, ...], deadline: float) -> tuple[float, Array | None]:
         """(bound, values) of the node LP; (-inf, None) infeasible; (inf, None) time limit."""
-        lo, hi = self.fixed.zbounds(fix)
-        idx = np.arange(self.md.z0, self.md.y0, dtype=np.int32)
-        self.lp.changeColsBounds(self.leaves, idx, lo, hi)
+        md = self.md
+        if self.flow:  # the columns the route bounds force to 0 fixed there as well
+            cl, cu = self._bounds(fix)
+            idx = np.flatnonzero((cl != self.cur[0]) | (cu != self.cur[1])).astype(np.int32)
+            self.lp.changeColsBounds(len(idx), idx, cl[idx], cu[idx])
+            self.cur = (cl, cu)
+        else:
+            lo, hi = self.fixed.zbounds(fix)
+            idx = np.arange(md.z0, md.y0, dtype=np.int32)
+            self.lp.changeColsBounds(self.leaves, idx, lo, hi)
         limit(self.lp, deadline)
         # the first LP from scratch by primal simplex (dual simplex degenerates on the slew
         # rows: 27 s against 1.3 s), then dual simplex warm-started from the parent's basis
