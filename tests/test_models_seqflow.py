@@ -17,7 +17,7 @@ import pytest
 
 from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
-from searchopt.models import bruteforce, leafsolve, milp, routebb
+from searchopt.models import bruteforce, highsutil, leafsolve, milp, routebb
 from searchopt.models.jointmodel import build_model
 from searchopt.models.seqflow import LeafFlow, _far_pairs
 
@@ -209,3 +209,39 @@ def test_dual_bounds_of_children_bound_their_lps(seed: int) -> None:
         assert np.all(ok)
     # at the root's own duals the bound of the root's children is at most the root LP + slack
     assert rb._dual_bounds(ys[0], [(-1,) * n_ag])[0] == pytest.approx(b0, rel=1e-6, abs=1e-9)
+
+
+@pytest.mark.parametrize("seed", SLEW[:5])
+def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
+    """routebb's node LP under the flow, with the columns its route bounds force to 0 fixed
+    there (``_dead``), has the optimum of the same LP with the route bounds alone (a second
+    HiGHS object of the joint model, solved from scratch); and some columns are so fixed."""
+    md = build_model(tiny(seed))
+    rb = routebb.RouteBranching(md, Budget())
+    assert rb.flow
+    rb.set_objective(md.c_reward)
+    ref = highsutil.joint(md, False, Budget())
+    ref.HandleUserInterrupt = False  # run() here, not through searchopt.interrupt
+    ref.setOptionValue("threads", 0)  # (another test's plain Highs set up the scheduler)
+    ref.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), md.c_reward)
+    n_ag = md.problem.n_agents
+    la = md.leaf_agent
+    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.zub > 0))] for a in range(n_ag)]
+    fixes = [tuple(r) for r in itertools.product(*routes)]
+    fixes += [(j,) + (-1,) * (n_ag - 1) for j in routes[0]] + [(-1,) * n_ag]
+    idx = np.arange(md.z0, md.y0, dtype=np.int32)
+    n_dead = 0
+    for fx in fixes:
+        b, _ = rb._lp(fx, math.inf)
+        lo, hi = rb.fixed.zbounds(fx)
+        ref.clearSolver()
+        ref.changeColsBounds(len(idx), idx, lo, hi)
+        assert ref.run() == highspy.HighsStatus.kOk, ref.getModelStatus()
+        if ref.getModelStatus() == highspy.HighsModelStatus.kInfeasible:
+            assert b == -math.inf
+            continue
+        assert ref.getModelStatus() == highspy.HighsModelStatus.kOptimal
+        want = ref.getInfo().objective_function_value
+        assert b == pytest.approx(want, rel=1e-7, abs=1e-10)
+        n_dead += int(np.sum(rb.cur[1] < md.ub)) - int(np.sum(hi < rb.zub))
+    assert n_dead > 0
