@@ -10,15 +10,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from .config import InputError
-
 PROG = "searchopt"
-_FIELD = re.compile(r"^([A-Za-z_][\w.\[\]-]*): (.+)$", re.S)
 
 
 class CliError(Exception):
@@ -31,34 +27,6 @@ class CliError(Exception):
 
 def _one_line(text: str) -> str:
     return " ".join(str(text).split())
-
-
-def _from_exc(file: str | Path, exc: BaseException, default_field: str) -> CliError:
-    """A CliError for a core exception raised while reading ``file``."""
-    if isinstance(exc, InputError):
-        return CliError(exc.file, exc.field, exc.reason)
-    if isinstance(exc, json.JSONDecodeError):
-        return CliError(
-            file, "(json)", f"invalid JSON: {exc.msg} (line {exc.lineno}, column {exc.colno})"
-        )
-    if isinstance(exc, KeyError):
-        key = exc.args[0] if exc.args else "?"
-        return CliError(file, str(key), "missing or invalid key")
-    if isinstance(exc, FileNotFoundError):
-        return CliError(file, "(file)", "no such file")
-    if isinstance(exc, IsADirectoryError):
-        return CliError(file, "(file)", "is a directory")
-    if isinstance(exc, OSError):
-        return CliError(file, "(file)", exc.strerror or str(exc))
-    if isinstance(exc, UnicodeDecodeError):
-        return CliError(file, "(file)", "not UTF-8 text")
-    msg = _one_line(str(exc)) or type(exc).__name__
-    m = _FIELD.match(msg)
-    if m and isinstance(exc, ValueError):
-        return CliError(file, m.group(1), m.group(2))
-    if isinstance(exc, TypeError | AttributeError | IndexError):
-        return CliError(file, default_field, f"malformed document ({msg})")
-    return CliError(file, default_field, msg)
 
 
 def _internal(exc: BaseException, file: str) -> tuple[str, int]:
