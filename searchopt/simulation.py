@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from . import interrupt
 from .budget import Budget
 from .config import Scenario
 from .graph import Graph
@@ -273,6 +274,9 @@ class Simulator:
         done = False
         while not done:
             done = self.step(snapshot_at)
+            # a signal's KeyboardInterrupt can be lost (raised inside a weakref callback or a
+            # __del__, where Python only prints it); the flag its handler set is not
+            interrupt.check()
             if bar is not None:
                 bar.update(1)
         if bar is not None:

@@ -124,6 +124,33 @@ def test_signal_during_simulate_writes_nothing_and_exits_130(
     assert not out.exists() and sorted(os.listdir(tmp_path)) == []
 
 
+def test_a_lost_keyboard_interrupt_still_stops_simulate(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A signal whose KeyboardInterrupt Python swallows (it was raised inside a weakref callback
+    or a __del__, seen once in CI) still ends the mission: exit 130, nothing written."""
+    from searchopt.simulation import Simulator
+
+    step, calls = Simulator.step, []
+
+    def step_losing_a_signal(self: Simulator, *a: object, **k: object) -> bool:
+        calls.append(1)
+        if len(calls) == 3:
+            try:  # the handler runs here and raises; the exception is lost, as in a callback
+                signal.raise_signal(signal.SIGINT)
+            except KeyboardInterrupt:
+                pass
+        return step(self, *a, **k)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(Simulator, "step", step_losing_a_signal)
+    out = tmp_path / "run"
+    code = main(["simulate", str(SMALL), "--out", str(out), "--no-progress"])
+    assert code == 130
+    assert len(calls) == 3  # stopped right after the step that lost the signal
+    assert capsys.readouterr().err.strip() == "searchopt: interrupted"
+    assert not out.exists() and sorted(os.listdir(tmp_path)) == []
+
+
 @pytest.mark.parametrize("delay", [3.0, 6.0])
 def test_kill_9_during_simulate_leaves_the_old_set_whole(
     tmp_path: Path, long_mission: Path, delay: float
