@@ -136,7 +136,7 @@ class HorizonProblem:
                     # part_pos[:, m] (a boolean mask on axis 1 is slow) with its memory layout
                     x = np.take(by_part, at, 0).transpose(1, 0, 2)
                 # einsum sums over p in particle order on either layout (the same doubles:
-                # tests/test_problem.py compares both)
+                # tests/test_cloud_centres.py compares both)
                 out[:, j] = np.einsum("epk,p->ek", x, wt) / wt.sum()
         return out
 
