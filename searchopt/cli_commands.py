@@ -98,7 +98,6 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         progress = not args.json and not args.no_progress and sys.stderr.isatty()
         res = simulate(sc, progress=progress, snapshot_at=at)
         metrics = res.metrics()
-        interrupt.check()  # a stop requested whose KeyboardInterrupt was lost: write nothing
         if outset is not None:
             from . import plots
 

@@ -11,7 +11,9 @@
   (``O_TMPFILE``: it has no name, so a kill leaves nothing behind) in DIR's parent, then linked
   into a fresh staging directory beside DIR, which replaces DIR by one ``rename`` (or an atomic
   ``RENAME_EXCHANGE`` with an earlier set, which is then removed). Files and directory get the
-  modes the umask gives (0666 / 0777 masked).
+  modes the umask gives (0666 / 0777 masked). A stop requested by a signal
+  (:func:`searchopt.interrupt.check`) before that rename leaves DIR untouched, even when the
+  signal's KeyboardInterrupt was lost in a callback while the files were rendered.
 
 Where ``O_TMPFILE`` or ``renameat2`` is missing the same steps run with a named staging
 directory, which a kill can leave behind until the next run into DIR removes it.
@@ -31,6 +33,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
+from . import interrupt
 from .config import InputError
 
 STAGE = ".searchopt-"  # staging directories: .NAME.searchopt-XXXX beside DIR
@@ -159,6 +162,7 @@ class OutputSet:
                 else:
                     write(str(target))
                 os.chmod(target, mode)
+            interrupt.check()  # the last moment to write nothing (a lost KeyboardInterrupt)
             if self.dest.is_dir() and _exchange(stage, self.dest):
                 shutil.rmtree(stage, ignore_errors=True)  # the earlier set, now at stage
             else:

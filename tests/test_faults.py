@@ -151,6 +151,30 @@ def test_a_lost_keyboard_interrupt_still_stops_simulate(
     assert not out.exists() and sorted(os.listdir(tmp_path)) == []
 
 
+def test_a_keyboard_interrupt_lost_while_writing_writes_nothing(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The same lost signal while the output files are rendered: OutputSet.commit checks the
+    flag before its rename, so the command exits 130 and no file or staging directory is left."""
+    from searchopt import plots
+
+    save = plots.save
+
+    def save_losing_a_signal(fig: object, path: str) -> None:
+        try:
+            signal.raise_signal(signal.SIGINT)
+        except KeyboardInterrupt:
+            pass
+        save(fig, path)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(plots, "save", save_losing_a_signal)
+    out = tmp_path / "run"
+    code = main(["simulate", str(SMALL), "--out", str(out), "--no-progress"])
+    assert code == 130
+    assert capsys.readouterr().err.strip() == "searchopt: interrupted"
+    assert not out.exists() and sorted(os.listdir(tmp_path)) == []
+
+
 @pytest.mark.parametrize("delay", [3.0, 6.0])
 def test_kill_9_during_simulate_leaves_the_old_set_whole(
     tmp_path: Path, long_mission: Path, delay: float
