@@ -30,6 +30,11 @@ def within(d2: ArrayLike, radius: ArrayLike) -> Array:
     return np.asarray(d2) <= (np.asarray(radius) + TOL) ** 2
 
 
+def within_sq(radius: float) -> float:
+    """The squared radius :func:`within` compares with, the same double (for compiled loops)."""
+    return float((np.asarray(radius) + TOL) ** 2)
+
+
 def covers(aims: ArrayLike, points: ArrayLike, radius: float) -> Array:
     """(L, n) mask: point j lies in the disc of ``radius`` about aim l (FOV(q) of eqs 7, 9, 11).
 

@@ -18,7 +18,7 @@ import numpy as np
 from ..forsets import _segment_cells, flown_segments
 from ..looks import _cached
 from ..problem import HorizonProblem
-from ..sensor import TOL
+from ..sensor import within_sq
 from . import kernels
 
 Array = np.ndarray
@@ -49,7 +49,7 @@ def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
     part_ptr, part_el = kernels.compiled_for().segment_particles(
         np.array(keys, float).reshape(-1, 4),
         r,
-        float((np.asarray(r) + TOL) ** 2),
+        within_sq(r),
         np.ascontiguousarray(x0[:, 0]),
         np.ascontiguousarray(x0[:, 1]),
         (pr.n_cells + live).astype(np.int64),

@@ -16,7 +16,7 @@ import numpy as np
 
 from ..looks import LookTable, _cached, _cell_discs, build_looks
 from ..problem import HorizonProblem
-from ..sensor import TOL
+from ..sensor import TOL, within_sq
 from . import kernels
 
 Array = np.ndarray
@@ -82,7 +82,7 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
         raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
     g, s = pr.grid, pr.sensor
     disc_ptr, disc = _cell_discs(g, s.r_fov)
-    radii = np.array([s.r_for + TOL, _thr(s.r_for), s.r_fov + TOL, _thr(s.r_fov)])
+    radii = np.array([s.r_for + TOL, within_sq(s.r_for), s.r_fov + TOL, within_sq(s.r_fov)])
     grid = np.array([g.nx, g.ny, g.dx, g.dy], float)
     live = np.flatnonzero(pr.part_w > 0)
     empty = np.zeros(0, int)
@@ -98,11 +98,6 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
         pr.weights,
         none,
     )
-
-
-def _thr(r: float) -> float:
-    """(r + TOL)^2 exactly as :func:`searchopt.sensor.within` computes it."""
-    return float((np.asarray(r) + TOL) ** 2)
 
 
 def cloud_centres(pr: HorizonProblem) -> Array:
