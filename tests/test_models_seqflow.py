@@ -193,7 +193,7 @@ def test_dual_bounds_of_children_bound_their_lps(seed: int) -> None:
     rb.set_objective(md.c_reward)
     n_ag = md.problem.n_agents
     la = md.leaf_agent
-    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.zub > 0))] for a in range(n_ag)]
+    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.fixed.zub > 0))] for a in range(n_ag)]
     kids = [tuple(r) for r in itertools.product(*routes)]  # every leaf
     kids += [(j,) + (-1,) * (n_ag - 1) for j in routes[0]]  # agent 0's routes fixed only
     b0, _ = rb._lp((-1,) * n_ag, math.inf)
@@ -226,7 +226,7 @@ def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
     ref.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), md.c_reward)
     n_ag = md.problem.n_agents
     la = md.leaf_agent
-    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.zub > 0))] for a in range(n_ag)]
+    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.fixed.zub > 0))] for a in range(n_ag)]
     fixes = [tuple(r) for r in itertools.product(*routes)]
     fixes += [(j,) + (-1,) * (n_ag - 1) for j in routes[0]] + [(-1,) * n_ag]
     idx = np.arange(md.z0, md.y0, dtype=np.int32)
@@ -243,5 +243,5 @@ def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
         assert ref.getModelStatus() == highspy.HighsModelStatus.kOptimal
         want = ref.getInfo().objective_function_value
         assert b == pytest.approx(want, rel=1e-7, abs=1e-10)
-        n_dead += int(np.sum(rb.cur[1] < md.ub)) - int(np.sum(hi < rb.zub))
+        n_dead += int(np.sum(rb.cur[1] < md.ub)) - int(np.sum(hi < rb.fixed.zub))
     assert n_dead > 0

@@ -56,6 +56,7 @@ class RouteFixed:
         self.mip: highspy.Highs | None = None  # built at the first route-fixed MIP
         self.leaves = md.y0 - md.z0
         self.zub = md.ub[md.z0 : md.y0].astype(float)
+        self.intk = np.isin(md.kind, (X, Z))  # the integer columns, x and z
         self.compact = [0, 0]  # compact-first MIPs that closed their leaf, that did not
 
     def set_objective(self, c: Array) -> None:
@@ -89,10 +90,10 @@ class RouteFixed:
                 lo[j] = hi[j] = 1.0
         return lo, hi
 
-    def _round(self, v: Array) -> Array:
+    def rounded(self, v: Array) -> Array:
+        """v with its integer columns rounded (a MIP's or an integral LP's solution)."""
         out = v.copy()
-        ints = np.isin(self.md.kind, (X, Z))
-        out[ints] = np.round(out[ints])
+        out[self.intk] = np.round(out[self.intk])
         return out
 
     def compact_mip(
@@ -125,7 +126,7 @@ class RouteFixed:
             return -math.inf, -math.inf, None
         vals = None
         if info.primal_solution_status == 2:  # feasible point
-            vals = self._round(np.asarray(self.mip.getSolution().col_value, float))
+            vals = self.rounded(np.asarray(self.mip.getSolution().col_value, float))
         val = float(info.objective_function_value) if vals is not None else -math.inf
         bnd = float(info.mip_dual_bound)
         if not math.isfinite(bnd):

@@ -26,7 +26,7 @@ from .. import interrupt
 from ..budget import Budget, gap_tolerance
 from .common import Event, Master
 from .highsutil import INF, joint, limit, matrix, new_highs, option, run
-from .jointmodel import ModelData, Row, X, Z
+from .jointmodel import ModelData, Row
 from .leafsolve import Pending, RouteFixed
 from .seqbound import SequenceBound, applies
 
@@ -75,9 +75,6 @@ class RouteBranching:
         self.flow = leaf_flow and applies(md)
         self.fixed = RouteFixed(md, budget, self.flow, self.stats)
         self.c = np.zeros(md.n)
-        self.leaves = md.y0 - md.z0
-        self.zub = md.ub[md.z0 : md.y0].astype(float)
-        self.intk = np.isin(md.kind, (X, Z))
         self.events: list[Event] = []
         # under the flow: the column bounds the node LP holds (route bounds and the columns
         # they force to 0, :meth:`_dead`); the positive and negative parts of the rows
@@ -172,15 +169,15 @@ class RouteBranching:
             if b <= inc + tol(b):
                 closed = max(closed, b)
                 continue
-            w = v[self.intk]
+            w = v[self.fixed.intk]
             if np.all(np.abs(w - np.round(w)) <= INT_TOL):
-                inc, best = b, self._round(v)
+                inc, best = b, self.fixed.rounded(v)
                 continue
             if self.seq is not None:
                 allowed = [
                     np.array([fix[a]])
                     if fix[a] >= 0
-                    else np.flatnonzero((la == a) & (self.zub > 0))
+                    else np.flatnonzero((la == a) & (self.fixed.zub > 0))
                     for a in range(n_ag)
                 ]
                 b = min(b, self.seq.bound(allowed, inc + tol(b), deadline))
@@ -240,7 +237,7 @@ class RouteBranching:
                     continue
             # branch on the free agent whose route is the most fractional
             a = min(free, key=lambda a: (float(np.max(z[la == a])), a))
-            js = [int(j) for j in np.flatnonzero(la == a) if self.zub[j] > 0]
+            js = [int(j) for j in np.flatnonzero(la == a) if self.fixed.zub[j] > 0]
             kids = []
             for j in js:
                 f2 = list(fix)
@@ -277,11 +274,6 @@ class RouteBranching:
     # ---- helpers ---------------------------------------------------------------------------
     def _feasible(self, v: Array) -> bool:
         return self.fixed.feasible(v)
-
-    def _round(self, v: Array) -> Array:
-        out = v.copy()
-        out[self.intk] = np.round(out[self.intk])
-        return out
 
     def _duals(self) -> Array:
         """Row duals of the node LP last solved."""
@@ -346,7 +338,7 @@ class RouteBranching:
         else:
             lo, hi = self.fixed.zbounds(fix)
             idx = np.arange(md.z0, md.y0, dtype=np.int32)
-            self.lp.changeColsBounds(self.leaves, idx, lo, hi)
+            self.lp.changeColsBounds(self.fixed.leaves, idx, lo, hi)
         limit(self.lp, deadline)
         # the first LP from scratch by primal simplex (dual simplex degenerates on the slew
         # rows: 27 s against 1.3 s), then dual simplex warm-started from the parent's basis
