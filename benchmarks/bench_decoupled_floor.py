@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from bench_replan import draw_ms_cpu
 from record import machine, write
 
 from searchopt.config import load_scenario
@@ -89,10 +90,6 @@ def floor_times(seeds: int, every: int = 6) -> dict[str, Any]:
                     c2 = time.process_time()
                     plan_gbmps(pr, "decoupled", None)
                     c3 = time.process_time()
-                    rng = np.random.default_rng(0)
-                    d0 = time.process_time()
-                    rng.standard_normal(pr.part_pos.shape)
-                    d1 = time.process_time()
                     # the same plan again on a fresh snapshot, its kernel calls recorded
                     pr2 = snapshot(sim.world, fixed=False)
                     CALLS.clear()
@@ -109,7 +106,7 @@ def floor_times(seeds: int, every: int = 6) -> dict[str, Any]:
                             "problem_ms_cpu": 1e3 * (c2 - c1),
                             "plan_ms_cpu": 1e3 * (c3 - c2),
                             "total_ms_cpu": 1e3 * (c3 - c0),
-                            "draw_ms_cpu": 1e3 * (d1 - d0),
+                            "draw_ms_cpu": draw_ms_cpu(pr.part_pos.shape),
                             "kernel_calls": float(len(CALLS)),
                         }
                     )

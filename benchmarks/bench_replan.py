@@ -44,7 +44,7 @@ def _clock() -> tuple[float, float]:
     return time.perf_counter(), time.process_time()
 
 
-def _draw_ms_cpu(shape: tuple[int, ...]) -> float:
+def draw_ms_cpu(shape: tuple[int, ...]) -> float:
     """CPU time of the prediction's normal draw alone at this problem's size (a floor).
 
     BeliefModel.paths draws standard_normal((epochs, particles, 2)) from the world's stream; the
@@ -87,7 +87,7 @@ def replan_times(seeds: int, every: int = 6) -> dict:
                         row["total_ms"] = 1e3 * (c4[0] - c0[0])
                         row["total_ms_cpu"] = 1e3 * (c4[1] - c0[1])
                         row["planner_ms_cpu"] = 1e3 * (c4[1] - c2[1])
-                        row["draw_ms_cpu"] = _draw_ms_cpu(pr.part_pos.shape)
+                        row["draw_ms_cpu"] = draw_ms_cpu(pr.part_pos.shape)
                         rows[name].append(row)
             done = sim.step()
             k += 1
