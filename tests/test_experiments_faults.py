@@ -189,6 +189,81 @@ def test_experiment_exits_1_with_a_summary_when_tasks_fail(
     assert code == 0 and "4 done, 0 failed, 4 already" in capsys.readouterr().out
 
 
+def test_sigint_during_experiment_exits_130_and_keeps_every_stored_task(tmp_path: Path) -> None:
+    """Ctrl-C (SIGINT to the whole foreground group; the pool's workers ignore it) mid-sweep:
+    exit 130 with the one-line message, the finished tasks stay stored whole, and --resume runs
+    exactly the rest."""
+    body = SWEEP + '[grid.overrides]\n"mission.duration_s" = [1200.0]\n'
+    spec, store = spec_file(tmp_path, body), tmp_path / "s.sqlite"
+    cmd = [sys.executable, "-m", "searchopt", "experiment", str(spec), "--store", str(store)]
+    cmd += ["--workers", "2", "--no-progress"]
+    p = subprocess.Popen(cmd, cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL,
+                         stderr=subprocess.PIPE, text=True)  # fmt: skip
+    t_end = time.time() + 120
+    while n_done(store) < 2 and time.time() < t_end and p.poll() is None:
+        time.sleep(0.01)
+    assert p.poll() is None, "the sweep ended before it could be interrupted"
+    os.killpg(p.pid, signal.SIGINT)
+    t0 = time.monotonic()
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert time.monotonic() - t0 < 10.0
+    assert err.strip() == "searchopt: interrupted"
+    d = load(store)
+    done = set(d["tasks"].loc[d["tasks"]["status"] == "done", "id"])
+    assert 2 <= len(done) < 20
+    assert set(d["mission"]["task_id"]) == done and d["mission"]["task_id"].is_unique
+    assert (d["cdp"].groupby("task_id").size() == 81).all()  # each stored task whole
+    out = subprocess.run(cmd + ["--resume"], cwd=ROOT, capture_output=True, text=True,
+                         timeout=300)  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert f"{20 - len(done)} done, 0 failed, {len(done)} already" in out.stdout
+    assert len(load(store)["mission"]) == 20
+
+
+@pytest.mark.parametrize("executor", ["local", "dask"])
+def test_a_lost_keyboard_interrupt_still_stops_the_sweep(
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+    executor: str,
+) -> None:
+    """A SIGINT whose KeyboardInterrupt Python swallowed in the parent (raised inside a weakref
+    callback or a __del__) still ends the sweep after the task being recorded: exit 130, the
+    tasks recorded so far stored, the rest left for --resume."""
+    if executor == "dask":
+        pytest.importorskip("distributed")
+    from searchopt.experiments import executors, runner
+
+    record, calls = executors.Recorder.__call__, []
+
+    def record_losing_a_signal(self: executors.Recorder, *a: object) -> None:
+        record(self, *a)  # type: ignore[arg-type]
+        calls.append(1)
+        if len(calls) == 2:
+            try:  # the handler runs here and raises; the exception is lost, as in a callback
+                signal.raise_signal(signal.SIGINT)
+            except KeyboardInterrupt:
+                pass
+
+    monkeypatch.setattr(executors.Recorder, "__call__", record_losing_a_signal)
+    monkeypatch.setattr(runner, "task_fn", lambda: _slow_trivial)
+    spec, store = spec_file(tmp_path), tmp_path / "s.sqlite"
+    args = ["experiment", str(spec), "--store", str(store), "--no-progress", "--workers", "1"]
+    code = main([*args, "--executor", executor])
+    assert code == 130
+    assert capsys.readouterr().err.strip() == "searchopt: interrupted"
+    assert len(calls) == 2  # nothing recorded after the task that lost the signal
+    assert n_done(store) == 2
+    monkeypatch.setattr(executors.Recorder, "__call__", record)
+    assert main([*args, "--resume"]) == 0
+    assert "18 done, 0 failed, 2 already" in capsys.readouterr().out
+
+
+def _slow_trivial(payload: dict) -> dict:
+    return trivial_task({"value": payload["seed"], "sleep": 0.05})
+
+
 # ---- reports -----------------------------------------------------------------------------------
 REPORT_SPECS = {
     "mission": (

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+from .. import interrupt
 from ..config import InputError
 from .spec import Task
 from .store import Store
@@ -177,6 +178,9 @@ def run_local(
                     slots[i] = _Slot(ctx, fn)
                     err = f"time limit exceeded (killed after {time_limit:g} s)"
                     record(task, ("failed", err, s.t0, time.time(), socket.gethostname()))
+            # a KeyboardInterrupt that Python swallowed (raised inside a weakref callback or a
+            # __del__) leaves the handler's flag set: stop here rather than run the sweep on
+            interrupt.check()
     finally:
         for s in slots:
             s.stop(kill=s.task is not None)
@@ -227,6 +231,7 @@ def run_dask(
             out = ("failed", msg, time.time(), time.time(), "?")
         record(by_key[f.key], out)
         f.release()
+        interrupt.check()  # a swallowed KeyboardInterrupt still stops the sweep (run_local)
 
 
 def default_workers() -> int:
