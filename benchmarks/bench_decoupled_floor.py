@@ -6,8 +6,9 @@ On the instants of ``bench_replan.py`` (paper scenario, coupled runs, every 6th 
 repeats each) it times, in CPU time, the decoupled replan's stages as bench_replan does (graph,
 problem, plan) and beside them:
 
-* ``draw``: the particle prediction's seeded ``standard_normal((epochs, particles, 2))`` alone.
-  Its values fix every mission number, so no bit-identical change removes it;
+* ``draw``: the particle prediction's seeded normal draw of (epochs, particles, 2) alone, as
+  the code draws it (``bench_replan.draw_ms_cpu``: the compiled walk when numba is on). Its
+  values fix every mission number, so no bit-identical change removes it;
 * ``kernels``: the compiled loops the plan stage calls (``planners/_jit*.py``), replayed on the
   arguments they were called with: the plan stage's own numeric work, numba's per-call dispatch
   included. The rest of the plan stage (``plan - kernels``) is Python and numpy glue.

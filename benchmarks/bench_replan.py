@@ -7,10 +7,10 @@
    coupled runs of the paper scenario; each is timed, per planner, as
    graph regeneration + problem build + look table + planning, median over instants and
    repeats. The split is reported so that it is clear what dominates; `draw_ms_cpu` is the
-   particle prediction's normal draw alone at the same size, the part of the problem stage no
-   bit-identical change can remove. Each regeneration is
-   timed without the G_k that dynamic_graph remembers from the last one (a mission reuses it
-   at about a third of its replans: that shows in 2., not here).
+   particle prediction's normal draw alone at the same size (as the code draws it: compiled
+   when numba is on), the part of the problem stage no bit-identical change can remove. Each
+   regeneration is timed without the G_k that dynamic_graph remembers from the last one (a
+   mission reuses it at about a third of its replans: that shows in 2., not here).
 2. `simulate` of a one-hour mission, 4 agents, coupled, no stop at detection: wall time of
    Simulator construction + run (after imports), median over seeds.
 Wall time and the process's CPU time are both recorded (``*_cpu``): the code is single-threaded,
@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from searchopt import jit
 from searchopt.config import load_scenario
 from searchopt.looks import build_looks
 from searchopt.planners.gbmps import plan_gbmps
@@ -47,12 +48,22 @@ def _clock() -> tuple[float, float]:
 def draw_ms_cpu(shape: tuple[int, ...]) -> float:
     """CPU time of the prediction's normal draw alone at this problem's size (a floor).
 
-    BeliefModel.paths draws standard_normal((epochs, particles, 2)) from the world's stream; the
-    values fix every mission number, so no bit-identical speed-up can skip them.
+    Motion.paths draws (epochs, particles, 2) standard normals from the world's stream; the
+    values fix every mission number, so no bit-identical speed-up can skip them. Timed as the
+    code draws them: through the compiled walk (numba's ziggurat, with the running sum) when
+    numba is on, else numpy's ``standard_normal``.
     """
     rng = np.random.default_rng(0)
+    epochs, n, _ = shape
+    sd, pos = np.ones(epochs), np.zeros((n, 2))
+    walk = jit.compiled_walk().walk if jit.AVAILABLE else None
+    if walk is not None:
+        walk(rng, sd[:2], pos[:1])  # compiled or loaded from the cache before the clock
     c0 = time.process_time()
-    rng.standard_normal(shape)
+    if walk is not None:
+        walk(rng, sd, pos)
+    else:
+        rng.standard_normal(shape)
     return 1e3 * (time.process_time() - c0)
 
 

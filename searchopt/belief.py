@@ -12,6 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
+from . import jit
 from .config import Scenario
 from .sensor import TOL, covers, within
 
@@ -106,10 +107,16 @@ class Motion:
         """
         dt = np.diff(np.concatenate([[0.0], np.asarray(offsets, float)]))
         if self.kind == "random_walk" and self.noise > 0:
+            sd = self.noise * np.sqrt(dt)  # eq (6): increments of sd_e^2 = noise^2 dt_e
+            if jit.started() and pos.ndim == 2 and pos.shape[1] == 2:
+                # the same doubles as below in one compiled pass (searchopt._jit_walk), once
+                # a compiled planner has paid numba's start
+                z = jit.compiled_walk().walk(rng, sd, np.ascontiguousarray(pos, float))
+                _fold_into(z, np.array([self.width, self.height]))
+                return z
             # in place, same values bit for bit: standard_normal is normal(0, 1)'s stream
             # (0 + 1 x = x), and pos + cumsum is the sum the broadcast copy took (addition commutes)
             z = rng.standard_normal((len(dt), *pos.shape))
-            sd = self.noise * np.sqrt(dt)  # eq (6): increments of sd_e^2 = noise^2 dt_e
             if len(sd) > 1 and (sd[1:] == sd[1]).all():  # evenly spaced epochs: by a scalar
                 z[0] *= sd[0]  # (the same products as the broadcast, 10 % faster)
                 z[1:] *= sd[1]

@@ -20,11 +20,9 @@ False), the planners use the numpy code: the same plans, without numba's per-pro
 
 from __future__ import annotations
 
-import os
-from importlib.util import find_spec
 from types import ModuleType
 
-AVAILABLE = os.environ.get("SEARCHOPT_NUMBA", "1") != "0" and find_spec("numba") is not None
+from ..jit import AVAILABLE as AVAILABLE  # the one gate (searchopt.jit)
 
 
 def compiled() -> ModuleType:
