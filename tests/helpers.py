@@ -7,8 +7,10 @@ rewards are recomputed from the geometry with loops, so the tests compare two im
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+import signal
 from dataclasses import replace
 
 import numpy as np
@@ -273,3 +275,10 @@ __all__ = [
     "tiny_graph",
     "tiny_problem",
 ]
+
+
+def lose_a_sigint() -> None:
+    """A real SIGINT whose KeyboardInterrupt is swallowed, as Python does when the handler raises
+    inside a weakref callback or a ``__del__`` (seen once in CI): only the handler's flag stays."""
+    with contextlib.suppress(KeyboardInterrupt):
+        signal.raise_signal(signal.SIGINT)

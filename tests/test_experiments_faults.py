@@ -25,6 +25,8 @@ from searchopt.experiments.report import write_report
 from searchopt.experiments.spec import Task
 from searchopt.experiments.tasks import TIMING_COLUMNS, trivial_task
 
+from .helpers import lose_a_sigint
+
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ROOT / "experiments" / "scenarios" / "small.toml"
 
@@ -241,10 +243,7 @@ def test_a_lost_keyboard_interrupt_still_stops_the_sweep(
         record(self, *a)  # type: ignore[arg-type]
         calls.append(1)
         if len(calls) == 2:
-            try:  # the handler runs here and raises; the exception is lost, as in a callback
-                signal.raise_signal(signal.SIGINT)
-            except KeyboardInterrupt:
-                pass
+            lose_a_sigint()
 
     monkeypatch.setattr(executors.Recorder, "__call__", record_losing_a_signal)
     monkeypatch.setattr(runner, "task_fn", lambda: _slow_trivial)

@@ -24,6 +24,8 @@ from searchopt.output import lock_name
 from searchopt.plan import Plan
 from searchopt.problem import HorizonProblem
 
+from .helpers import lose_a_sigint
+
 ROOT = Path(__file__).resolve().parents[1]
 INST = ROOT / "models" / "instances"
 HARD = INST / "paper-4a-h3-slew-rate.json"  # open: no backend closes it within a minute
@@ -136,10 +138,7 @@ def test_a_lost_keyboard_interrupt_still_stops_simulate(
     def step_losing_a_signal(self: Simulator, *a: object, **k: object) -> bool:
         calls.append(1)
         if len(calls) == 3:
-            try:  # the handler runs here and raises; the exception is lost, as in a callback
-                signal.raise_signal(signal.SIGINT)
-            except KeyboardInterrupt:
-                pass
+            lose_a_sigint()
         return step(self, *a, **k)  # type: ignore[arg-type]
 
     monkeypatch.setattr(Simulator, "step", step_losing_a_signal)
@@ -161,10 +160,7 @@ def test_a_keyboard_interrupt_lost_while_writing_writes_nothing(
     save = plots.save
 
     def save_losing_a_signal(fig: object, path: str) -> None:
-        try:
-            signal.raise_signal(signal.SIGINT)
-        except KeyboardInterrupt:
-            pass
+        lose_a_sigint()
         save(fig, path)  # type: ignore[arg-type]
 
     monkeypatch.setattr(plots, "save", save_losing_a_signal)
