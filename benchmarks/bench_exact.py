@@ -56,6 +56,8 @@ COUNTS = (
     "requeued",
     "dual_pruned",
     "leaf_skipped",
+    "lagrangians",
+    "lagr_pruned",
 )
 
 

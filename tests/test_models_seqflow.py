@@ -132,8 +132,9 @@ def test_waiting_flow_mips_and_requeued_leaves_are_exercised(
     bound, some route-integral node goes back with its own bound, some child is pruned by its
     parent's duals and some leaf is not pushed, its problem solved or waiting (routebb.py; the
     exactness of those solves is checked by test_route_branching_with_the_flow_is_exact and
-    the failing-MIP test below)."""
+    the failing-MIP test below). The first flow MIP waits too (else it runs at once)."""
     monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
+    monkeypatch.setattr(leafsolve, "FIRST_FLOW_MIP_AT_ONCE", False)
     infos = [milp.solve(tiny(s), Budget(time_limit=60)).info for s in SLEW]
     assert sum(int(i["flow_waiting"]) for i in infos) > 0  # type: ignore[call-overload]
     assert sum(int(i["requeued"]) for i in infos) > 0  # type: ignore[call-overload]

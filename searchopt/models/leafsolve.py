@@ -20,6 +20,7 @@ import scipy.sparse as sp
 
 from .. import interrupt
 from ..budget import Budget, gap_tolerance
+from .flowlagr import FlowLagrangian, coupling_duals
 from .highsutil import configured, joint, limit, matrix, option, pass_model, run
 from .jointmodel import ModelData, X, Z
 from .seqflow import LeafFlow
@@ -31,6 +32,9 @@ COMPACT_FIRST_S = 0.5
 # ... unless it has failed to close this many leaves of the solve, and more often than it closed
 # one (paper-4a-h3-slew-rate: 10 of 11 open after 0.5 s, exact-tried.md)
 COMPACT_GIVE_UP = 2
+# the first flow MIP of a solve runs at once rather than waiting behind its flow LP's bound: the
+# Lagrangian fixing of the later leaves needs its incumbent (exact-tried.md, eighth session)
+FIRST_FLOW_MIP_AT_ONCE = True
 
 
 @dataclass
@@ -43,6 +47,7 @@ class Pending:
     const: float
     bound: float
     scale: float  # the costs HiGHS holds are c / scale
+    floor: float = -math.inf  # the incumbent its arcs were fixed against (flowlagr.py)
 
 
 class RouteFixed:
@@ -58,6 +63,10 @@ class RouteFixed:
         self.zub = md.ub[md.z0 : md.y0].astype(float)
         self.intk = np.isin(md.kind, (X, Z))  # the integer columns, x and z
         self.compact = [0, 0]  # compact-first MIPs that closed their leaf, that did not
+        # the coupling rows' duals of the flow LPs solved without fixing, by route tuple: the
+        # start multipliers of the Lagrangian fixing at their siblings (flowlagr.py)
+        self.duals: dict[tuple[int, ...], tuple[Array, Array]] = {}
+        self.flow_mip_run = False  # the first flow MIP runs at once (:meth:`leaf_bound`)
 
     def set_objective(self, c: Array) -> None:
         self.c = c
@@ -181,6 +190,13 @@ class RouteFixed:
         if time.perf_counter() >= deadline or interrupt.requested():
             return val, bnd, vals, None
         b, pend = self.flow_lp(combo, deadline, max(inc, val), rel_gap, abs_gap)
+        if pend is not None and FIRST_FLOW_MIP_AT_ONCE and not self.flow_mip_run:
+            # the first flow MIP of a solve does not wait: its plan is the incumbent that the
+            # Lagrangian fixing of the later leaves needs (exact-tried.md, eighth session)
+            val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
+            if vals2 is not None and val2 > val:
+                val, vals = val2, vals2
+            return val, min(bnd, bnd2), vals, None
         return val, min(bnd, b), vals, pend
 
     def flow_lp(
@@ -188,32 +204,51 @@ class RouteFixed:
     ) -> tuple[float, Pending | None]:
         """(bound, pending) of the sequence-flow LP of one route per agent (interior point:
         dual simplex degenerates on the flow); pending None if the bound prunes against
-        ``inc`` or the LP did not finish (then the bound is infinite)."""
+        ``inc`` or the LP did not finish (then the bound is infinite).
+
+        With a finite incumbent and the duals of a sibling's flow LP at hand, the Lagrangian
+        fixing (:meth:`FlowLagrangian.fix`) first: its bound may prune the leaf with no LP,
+        else the LP runs with the arcs it fixed at 0 (a fifth to a half of the columns left
+        on paper-4a-h3-slew-rate), and the bound is max(inc, that LP)."""
         lf = LeafFlow(self.md, combo)
         cost, const = lf.cost(self.c)
+        ub, floor = np.ones(lf.n), -math.inf
+        if self.duals and math.isfinite(inc):
+            near = max(self.duals, key=lambda k: sum(a == b for a, b in zip(k, combo, strict=True)))
+            fl = FlowLagrangian(lf)
+            lag, dead = fl.fix(cost, const, fl.multipliers(self.duals[near]), inc)
+            self.stats["lagrangians"] += 1
+            if lag <= inc + gap_tolerance(lag, rel_gap, abs_gap):
+                self.stats["lagr_pruned"] += 1
+                return max(lag, inc), None
+            ub[dead], floor = 0.0, inc
         # costs scaled to at most 1: IPX's stopping test is absolute in them (they are ~3e-3
         # on paper-4a-h3-slew-rate), 10-20 % fewer iterations (exact-tried.md, sixth session)
         scale = float(np.abs(cost).max(initial=0.0)) or 1.0
         h = configured(self.budget, True)
         h.setOptionValue("solver", "ipm")
-        pass_model(h, lf.rows, cost / scale, np.ones(lf.n))
+        pass_model(h, lf.rows, cost / scale, ub)
         limit(h, deadline)
         run(h)
         self.stats["flow_lps"] += 1
         if h.getModelStatus() != highspy.HighsModelStatus.kOptimal:
             return math.inf, None
-        b = float(h.getInfo().objective_function_value) * scale + const
+        b = max(float(h.getInfo().objective_function_value) * scale + const, floor)
+        if floor == -math.inf:
+            self.duals[combo] = coupling_duals(lf, np.asarray(h.getSolution().row_dual) * scale)
         if b <= inc + gap_tolerance(b, rel_gap, abs_gap):
             self.stats["flow_pruned"] += 1
             return b, None
-        return b, Pending(combo, lf, h, const, b, scale)
+        return b, Pending(combo, lf, h, const, b, scale, floor)
 
     def flow_mip(
         self, pend: Pending, deadline: float, rel_gap: float, abs_gap: float
     ) -> tuple[float, float, Array | None]:
         """(value, bound, values) of the flow MIP of a leaf whose flow LP is solved (its root
-        LP by interior point too); the bound is at most the LP's."""
+        LP by interior point too); the bound is at most the LP's, and at least the incumbent
+        its arcs were fixed against."""
         h, lf = pend.highs, pend.flow
+        self.flow_mip_run = True
         if time.perf_counter() >= deadline or interrupt.requested():
             return -math.inf, pend.bound, None
         h.setOptionValue("solver", "choose")
@@ -237,4 +272,4 @@ class RouteFixed:
         bnd = float(info.mip_dual_bound) * pend.scale + pend.const
         if not math.isfinite(bnd):
             bnd = math.inf
-        return val, min(bnd, pend.bound), vals
+        return val, max(min(bnd, pend.bound), pend.floor), vals

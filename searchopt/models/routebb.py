@@ -69,6 +69,8 @@ class RouteBranching:
             "requeued": 0,
             "dual_pruned": 0,
             "leaf_skipped": 0,
+            "lagrangians": 0,
+            "lagr_pruned": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root

@@ -42,6 +42,7 @@ from .jointmodel import ModelData, Row, U
 
 Array = np.ndarray
 EXPLICIT = 1  # gaps (periods) with explicit arcs; larger gaps go through the hubs
+FLOW, J4, F2, J7 = 0, 1, 2, 3  # row kinds of a LeafFlow: F1 (incl. the source), the couplings
 
 
 def group_cover(md: ModelData) -> tuple[sp.csr_matrix, list[int]]:
@@ -147,14 +148,21 @@ class LeafFlow:
             [np.zeros(0, int), *(u1[g] + np.arange(k) for g, k in zip(touched, ks, strict=True))]
         ).astype(int)
         rows: list[Row] = []
+        # per row: its kind (FLOW for F1, else the coupling row it is) and a key that names it
+        # across leaves (the group's u_g1, or n_cands k + c of a J7 pair): flowlagr.py
+        kinds: list[int] = []
+        keys: list[int] = []
         for t, (g, k) in enumerate(zip(touched, ks, strict=True)):  # J4 on the leaf's tasks
             c = sub.indices[sub.indptr[g] : sub.indptr[g + 1]]
             idx = np.r_[ubase[t] + np.arange(k), c]
             rows.append((idx, np.r_[np.ones(k), -np.ones(len(c))], -math.inf, 0.0))
+            kinds.append(J4)
+            keys.append(int(u1[g]))
         base = int(ubase[-1])
         into: dict[int, list[int]] = {}  # local x -> flow variables entering its task node
         ov_rows: list[sp.csc_matrix] = []  # per route: (explicit arc x group) overlaps
         ov_vars: list[Array] = []
+        self.paths: list[tuple[Array, Array, Array, Array, int, int]] = []
         for tail, head, flat, n, src, snk in routes:
             nv = len(tail)
             var = base + np.arange(nv)
@@ -166,8 +174,15 @@ class LeafFlow:
                 lo, hi = a.indptr[node], a.indptr[node + 1]
                 if hi > lo:
                     rows.append((var[a.indices[lo:hi]], a.data[lo:hi].copy(), 0.0, 0.0))
+                    kinds.append(FLOW)
+                    keys.append(-1)
             out = var[tail == src]  # one unit leaves the source (the route is flown)
             rows.append((out, np.ones(len(out)), 1.0, 1.0))
+            kinds.append(FLOW)
+            keys.append(-1)
+            xh = np.full(nv, -1)  # the local x of the arc's head task (-1: hub or sink)
+            xh[head < n] = pos[flat[head[head < n]]]
+            self.paths.append((tail, head, var, xh, n, src))  # (sink = src + 1)
             for j, v in zip(head[head < n], var[head < n], strict=True):
                 into.setdefault(int(pos[flat[j]]), []).append(int(v))
             ex = (tail < n) & (head < n)
@@ -177,6 +192,8 @@ class LeafFlow:
         self.n = base
         for x, vs in into.items():  # F1: in(T_c) = x_c
             rows.append((np.r_[vs, x], np.r_[np.ones(len(vs)), -1.0], 0.0, 0.0))
+            kinds.append(FLOW)
+            keys.append(-1)
         for t, g in enumerate(touched):  # F2 where an explicit arc covers g twice
             fv = [
                 vb[ov.indices[ov.indptr[g] : ov.indptr[g + 1]]]
@@ -188,13 +205,19 @@ class LeafFlow:
             c = sub.indices[sub.indptr[g] : sub.indptr[g + 1]]
             idx = np.r_[ubase[t], c, f]
             rows.append((idx, np.r_[1.0, -np.ones(len(c)), np.ones(len(f))], -math.inf, 0.0))
+            kinds.append(F2)
+            keys.append(int(u1[g]))
+        nc = md.lt.n_cands
         for lf in combo:  # J7 beyond EXPLICIT periods: x_k + x_c - tasks between <= 1
             for k, c, mid in _far_pairs(md, lf):
                 m = pos[mid]
                 rows.append(
                     (np.r_[pos[k], pos[c], m], np.r_[1.0, 1.0, -np.ones(len(m))], -math.inf, 1.0)
                 )
+                kinds.append(J7)
+                keys.append(nc * k + c)
         self.rows = rows
+        self.kinds, self.keys = np.array(kinds, int), np.array(keys, np.int64)
         self.nx, self.nu = nx, len(self.u_glob)
 
     def cost(self, c: Array) -> tuple[Array, float]:

@@ -1,0 +1,121 @@
+"""The Lagrangian bound of the sequence flow (searchopt/models/flowlagr.py) on tiny slew instances.
+
+L(y) is at least the flow LP's value for any multipliers y >= 0 (weak duality) and equals it at
+the LP's own row duals; the Lagrangian fixing against an incumbent never cuts a plan above it:
+the leaf's optimum (enumeration, :func:`test_models_seqbound.leaf_optima`) is at most
+max(inc, L) and at most max(inc, the flow LP with the fixed arcs at 0). Route branching with the
+fixing proves brute force's optimum (tests/test_models_seqflow.py, exactness; here: it is used).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from searchopt.budget import Budget
+from searchopt.models import bruteforce, highsutil, leafsolve, milp
+from searchopt.models.flowlagr import FlowLagrangian, coupling_duals
+from searchopt.models.jointmodel import build_model
+from searchopt.models.seqflow import LeafFlow
+
+from .test_models_exact import tiny
+from .test_models_seqbound import SLEW, leaf_optima
+
+
+def _lp(lf: LeafFlow, c: np.ndarray, ub: np.ndarray | None = None) -> tuple[float, np.ndarray]:
+    """(value incl. the route constant, row duals) of the flow LP (HiGHS, interior point)."""
+    cost, const = lf.cost(c)
+    h = highsutil.configured(Budget(), False)
+    h.HandleUserInterrupt = False
+    h.setOptionValue("threads", 0)
+    h.setOptionValue("solver", "ipm")
+    highsutil.pass_model(h, lf.rows, cost, np.ones(lf.n) if ub is None else ub)
+    h.run()
+    assert h.getModelStatus().name == "kOptimal"
+    return h.getInfo().objective_function_value + const, np.asarray(h.getSolution().row_dual)
+
+
+def _leaves(seed: int):  # type: ignore[no-untyped-def]
+    """(model, objective, {leaf route tuple: leaf optimum}) of a tiny slew instance."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    md = build_model(pr)
+    lam = best.objective if md.rate else 0.0
+    c = md.c_reward - lam * md.c_time
+    out = {}
+    for routes, val in leaf_optima(pr, md.lt, lam).items():
+        combo = tuple(
+            int(np.flatnonzero((md.leaf_agent == a) & (md.leaf_route == r))[0])
+            for a, r in enumerate(routes)
+        )
+        out[combo] = val
+    return md, c, out
+
+
+@pytest.mark.parametrize("seed", SLEW[:6])
+def test_lagrangian_bounds_the_flow_lp_and_is_exact_at_its_duals(seed: int) -> None:
+    md, c, leaves = _leaves(seed)
+    rng = np.random.default_rng(seed)
+    for combo in leaves:
+        lf = LeafFlow(md, combo)
+        fl = FlowLagrangian(lf)
+        cost, const = lf.cost(c)
+        lp, y = _lp(lf, c)
+        tol = 1e-7 * max(1.0, abs(lp))
+        at_duals = fl.value(cost, fl.multipliers(coupling_duals(lf, y)))[0] + const
+        assert at_duals == pytest.approx(lp, rel=1e-6, abs=1e-9)
+        for _ in range(3):
+            scale = float(np.abs(cost).max())
+            ym = rng.exponential(scale, len(fl.h)) * (rng.random(len(fl.h)) < 0.5)
+            assert fl.value(cost, ym)[0] + const >= lp - tol
+        # the per-arc "best path through it" never exceeds the longest path (and is attained)
+        lag, thr = fl.through(cost, fl.multipliers(coupling_duals(lf, y)))
+        ok = np.isfinite(thr)
+        assert np.all(thr[ok] <= 1e-12) and np.max(thr[ok]) == pytest.approx(0.0, abs=1e-12)
+        assert lag + const == pytest.approx(at_duals, rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("seed", SLEW)
+def test_fixing_never_cuts_a_plan_above_the_incumbent(seed: int) -> None:
+    """Start multipliers from one leaf's flow LP, then fixing at every other leaf against
+    incumbents below, at and above the leaf's optimum: its optimum stays at most max(inc, L)
+    and max(inc, the LP with the dead arcs fixed); and some arcs are fixed in the run."""
+    md, c, leaves = _leaves(seed)
+    combos = list(leaves)
+    _, y0 = _lp(LeafFlow(md, combos[0]), c)
+    known = coupling_duals(LeafFlow(md, combos[0]), y0)
+    fixed = 0
+    for combo, opt in leaves.items():
+        lf = LeafFlow(md, combo)
+        cost, const = lf.cost(c)
+        lp, _ = _lp(lf, c)
+        for inc in (opt - 0.1 * abs(opt) - 1e-9, opt - 1e-6 * abs(opt), opt, 0.5 * (opt + lp)):
+            fl = FlowLagrangian(lf)
+            lag, dead = fl.fix(cost, const, fl.multipliers(known), inc)
+            tol = 1e-9 * max(1.0, abs(opt))
+            assert max(inc, lag) >= opt - tol
+            if lag == -math.inf:
+                continue
+            ub = np.ones(lf.n)
+            ub[dead] = 0.0
+            red, _ = _lp(lf, c, ub)
+            assert max(inc, red) >= opt - tol
+            fixed += int(dead.sum())
+    assert fixed > 0
+
+
+def test_route_branching_uses_the_fixing(monkeypatch: pytest.MonkeyPatch) -> None:
+    """With every leaf sent to the flow, some tiny slew solve runs the Lagrangian fixing
+    (the first flow MIP's plan as the incumbent) and still ends at brute force's optimum."""
+    monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)
+    used = 0
+    for seed in SLEW:
+        pr = tiny(seed)
+        res = milp.solve(pr, Budget(time_limit=60))
+        assert res.status == "optimal"
+        best = bruteforce.solve(pr).objective
+        assert res.objective == pytest.approx(best, rel=1e-6, abs=1e-12)
+        used += int(res.info["lagrangians"])  # type: ignore[call-overload]
+    assert used > 0
