@@ -30,3 +30,18 @@ def compiled_walk() -> ModuleType:
     from . import _jit_walk
 
     return _jit_walk
+
+
+def compiled_routes() -> ModuleType:
+    """The compiled route tree below an agent's committed stretch (``tree``):
+    :mod:`._jit_routes`."""
+    from . import _jit_routes
+
+    return _jit_routes
+
+
+def compiled_graph() -> ModuleType:
+    """The compiled loops of G_k (``vertex_pairs``, ``survivors``): :mod:`._jit_graph`."""
+    from . import _jit_graph
+
+    return _jit_graph

@@ -18,6 +18,7 @@ from scipy.sparse import coo_matrix, csr_matrix
 from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import Delaunay, QhullError, cKDTree
 
+from . import jit
 from .graph import BoolArray, FloatArray, Graph, IntArray, _n_components
 
 
@@ -195,6 +196,22 @@ class _VertexBins:
 
     def pairs(self, pts: FloatArray) -> tuple[IntArray, IntArray] | None:
         """(vertex, point) index pairs with the point within r of the vertex, or None."""
+        if jit.started():  # the same pairs in the same order (searchopt._jit_graph)
+            ok, vi, pj = jit.compiled_graph().vertex_pairs(
+                np.ascontiguousarray(pts, float),
+                self.lo[0],
+                self.lo[1],
+                self.side,
+                int(self.shape[0]),
+                int(self.shape[1]),
+                self.ptr,
+                self.vert,
+                self.x,
+                self.y,
+                self.r * self.r,
+                self.margin,
+            )
+            return (vi, pj) if ok else None
         cell = (pts - self.lo) / self.side  # clipped to >= 0 before the cast: a floor
         ix = np.clip(cell[:, 0], 0, self.shape[0] - 1).astype(np.int64)
         iy = np.clip(cell[:, 1], 0, self.shape[1] - 1).astype(np.int64)
@@ -270,6 +287,14 @@ def _surviving(base: Graph, alive: BoolArray) -> Graph:
     Delaunay; every other pair is strictly the longest of a cycle either way), so the Delaunay
     step (and scipy's tie order) is skipped.
     """
+    if jit.started():  # the same edges, components and join (searchopt._jit_graph)
+        sub, ncomp, extra, done = jit.compiled_graph().survivors(
+            base.edges, alive, base.positions, SMALL, PRIM
+        )
+        if done:
+            if ncomp > 1:
+                sub = np.concatenate([sub, np.flatnonzero(alive)[extra]])
+            return _graph(base, sub, alive)
     idx = np.flatnonzero(alive)
     sub = base.edges[alive[base.edges].all(axis=1)]
     local = np.searchsorted(idx, sub)
@@ -284,7 +309,11 @@ def _surviving(base: Graph, alive: BoolArray) -> Graph:
         if extra.shape[0] != ncomp - 1:  # points dropped by Qhull (duplicates): use all pairs
             extra = _join_components(pts, labels, ncomp, _all_pairs(idx.size))
         sub = np.concatenate([sub, idx[extra]])
-    g = Graph(base.positions, sub, alive, "dynamic")
+    return _graph(base, sub, alive)
+
+
+def _graph(base: Graph, edges: IntArray, alive: BoolArray) -> Graph:
+    g = Graph(base.positions, edges, alive, "dynamic")
     g.__dict__["xy"] = base.xy  # a copy of the base's positions: the same list of them
     return g
 

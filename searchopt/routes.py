@@ -11,10 +11,12 @@ rules are documented in models/README.md so that a JSON reader can recompute and
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 
+from . import jit
 from .graph import Graph
 
 Array = np.ndarray
@@ -159,6 +161,8 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
     lc = float(sum(np.linalg.norm(q - p) for p, q in zip(pts[:-1], pts[1:], strict=True)))
     ep0 = _epochs_in(0.0, lc, step)
+    if step > 0 and jit.started():
+        return _compiled_tree(graph, agent, horizon, step, pts, lc, ep0)
     xy = graph.xy
     # per node: parent, prefix, epochs, start_km, end_km, first row in the positions
     info: list[tuple[int, tuple[int, ...], tuple[int, ...], float, float, int]] = [
@@ -210,6 +214,86 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
         for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
     )
     return RouteTree(nodes, routes, graph, agent, horizon, step)
+
+
+_ADJ_KM: weakref.WeakKeyDictionary[Graph, Array] = weakref.WeakKeyDictionary()
+
+
+def _adjacency_km(graph: Graph) -> Array:
+    """|q - p| of every CSR entry p -> q of the graph (:func:`_edge_km`'s doubles), per graph."""
+    km = _ADJ_KM.get(graph)
+    if km is None:
+        start, adj = graph.adjacency
+        xy = graph.xy
+        km = np.array(
+            [
+                _edge_km(*xy[v], *xy[u])
+                for v in range(len(start) - 1)
+                for u in adj[start[v] : start[v + 1]]
+            ],
+            float,
+        )
+        _ADJ_KM[graph] = km
+    return km
+
+
+def _compiled_tree(
+    graph: Graph,
+    agent: AgentState,
+    horizon: int,
+    step: float,
+    pts: list[Array],
+    lc: float,
+    ep0: tuple[int, ...],
+) -> RouteTree:
+    """:func:`route_tree` below the root by the compiled loop (searchopt._jit_routes.tree):
+    the same paths, node numbering, epochs, arc lengths and positions."""
+    prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
+    indptr, indices = graph._csr
+    n0 = len(ep0)
+    paths, chains, parent, first, depth, k0, cnt, s_km, e_km, flat, k_flat, rows, cut = (
+        jit.compiled_routes().tree(
+            indptr,
+            indices,
+            _adjacency_km(graph),
+            graph.positions,
+            agent.committed[-1],
+            -1 if prev is None else prev,
+            horizon,
+            step,
+            lc,
+            n0,
+        )
+    )
+    uav_nodes = np.concatenate([along(pts, np.asarray(ep0) * step), flat])
+    k_nodes = np.concatenate([np.asarray(ep0, dtype=int), k_flat])
+    pl = paths.tolist()
+    ends = [lc, *e_km.tolist()]
+    at = np.concatenate([[0], np.cumsum(cnt)]).tolist()
+    nodes = [RouteNode(-1, (), ep0, 0.0, lc, _frozen(uav_nodes[:n0]))]
+    for i, (par, p, d, f, c, s, e) in enumerate(
+        zip(
+            parent.tolist(),
+            first.tolist(),
+            depth.tolist(),
+            k0.tolist(),
+            cnt.tolist(),
+            s_km.tolist(),
+            ends[1:],
+            strict=True,
+        )
+    ):
+        rows_i = uav_nodes[n0 + at[i] : n0 + at[i] + c]
+        nodes.append(
+            RouteNode(par, tuple(pl[p][1 : d + 1]), tuple(range(f, f + c)), s, e, _frozen(rows_i))
+        )
+    uav, eps = _frozen(uav_nodes[rows]), _frozen(k_nodes[rows])
+    cl = cut.tolist()
+    routes = tuple(
+        Route(tuple(path), tuple(chain), eps[a:b], uav[a:b], ends[chain[-1]])
+        for path, chain, a, b in zip(pl, chains.tolist(), cl[:-1], cl[1:], strict=True)
+    )
+    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step)
 
 
 def _frozen(a: Array) -> Array:

@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from searchopt import jit
 from searchopt.graph import Graph, hex_lattice
 from searchopt.pruning import dynamic_graph
 from searchopt.routes import (
@@ -93,6 +95,79 @@ def test_route_tree_is_the_plain_construction(seed: int, horizon: int, step: flo
         assert (r.path, r.nodes, r.length_km) == (path, chain, length)
         assert r.epochs.dtype == ep_all.dtype and (r.epochs == ep_all).all()
         assert r.uav.shape == uav_all.shape and (r.uav == uav_all).all()
+
+
+def _same_trees(a, b) -> None:  # type: ignore[no-untyped-def]
+    assert len(a.nodes) == len(b.nodes) and len(a.routes) == len(b.routes)
+    for n, m in zip(a.nodes, b.nodes, strict=True):
+        assert (n.parent, n.prefix, n.epochs, n.start_km, n.end_km) == (
+            m.parent,
+            m.prefix,
+            m.epochs,
+            m.start_km,
+            m.end_km,
+        )
+        assert [type(x) for x in (n.parent, n.start_km, *n.prefix, *n.epochs)] == [
+            type(x) for x in (m.parent, m.start_km, *m.prefix, *m.epochs)
+        ]
+        assert n.uav.shape == m.uav.shape and n.uav.tobytes() == m.uav.tobytes()
+        assert not n.uav.flags.writeable
+    for r, q in zip(a.routes, b.routes, strict=True):
+        assert (r.path, r.nodes, r.length_km) == (q.path, q.nodes, q.length_km)
+        for x, y in ((r.epochs, q.epochs), (r.uav, q.uav)):
+            assert x.dtype == y.dtype and x.shape == y.shape and x.tobytes() == y.tobytes()
+            assert not x.flags.writeable
+
+
+@pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
+@settings(max_examples=80, deadline=None)
+@given(
+    st.integers(0, 2**31 - 1),
+    st.integers(0, 4),
+    st.sampled_from([1.5, 0.7, 4.0, 10.0, 3.4641016151377544]),
+    st.booleans(),
+)
+def test_compiled_route_tree_is_pythons(seed: int, horizon: int, step: float, two: bool):
+    # searchopt._jit_routes below the root: the same tree bit for bit (dead ends, joins, one or
+    # two committed waypoints, a step of exactly the hex edge: epochs at the vertices)
+    jit.compiled_routes()  # imports numba
+    rng = np.random.default_rng(seed)
+    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
+    act = np.flatnonzero(g.active)
+    v = int(rng.choice(act))
+    nb = g.neighbors(v)
+    committed = (v, int(nb[0])) if two and nb.size else (v,)
+    prev = int(rng.choice(act)) if rng.random() < 0.5 else None
+    pos = tuple(float(c) for c in g.positions[v] + rng.normal(0, 1.0, 2))
+    agent = AgentState(pos, committed, prev)
+    trees = []
+    with pytest.MonkeyPatch.context() as mp:
+        for on in (True, False):
+            mp.setattr(jit, "started", lambda on=on: on)
+            trees.append(route_tree(g, agent, horizon, step))
+    _same_trees(*trees)
+
+
+@pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
+def test_compiled_route_tree_of_a_lone_vertex_and_a_dead_end() -> None:
+    # no neighbours: the root alone, no route; a path graph 0-1-2: the U-turn at its ends
+    jit.compiled_routes()
+    v = int(np.flatnonzero(BASE.active)[7])
+    alone = Graph(
+        BASE.positions, np.zeros((0, 2), int), np.eye(1, len(BASE.positions), v)[0] > 0, "x"
+    )
+    pos = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 3.0]])
+    line = Graph(pos, np.array([[0, 1], [1, 2]]), np.ones(3, bool), "x")
+    cases = [(alone, AgentState((1.0, 2.0), (v,)), 3)]
+    cases += [(line, AgentState((0.5, 0.0), (0, 1), None), h) for h in (1, 2, 4)]
+    for g, agent, horizon in cases:
+        trees = []
+        with pytest.MonkeyPatch.context() as mp:
+            for on in (True, False):
+                mp.setattr(jit, "started", lambda on=on: on)
+                trees.append(route_tree(g, agent, horizon, 0.9))
+        _same_trees(*trees)
+    assert [r.path for r in trees[0].routes] == [(1, 2, 1, 0, 1)]  # forward, back at each end
 
 
 @settings(max_examples=30, deadline=None)

@@ -1,0 +1,219 @@
+"""The dynamic graph G_k's loops (paper 2.7, :mod:`searchopt.pruning`) compiled by numba.
+
+* :func:`vertex_pairs`: ``pruning._VertexBins.pairs``, the (vertex, particle) pairs within r of
+  the binned vertices, in its order (particle by particle, each bin's vertices in the bin's
+  order), tested on the same d^2 = dx^2 + dy^2 against r^2 and the same margin;
+* :func:`survivors`: ``pruning._surviving`` up to the join, the surviving edges and the
+  components (``graph._n_components``' labels: in the order of their smallest vertex), and the
+  join on all pairs of ``pruning._join(..., only_unique=True)``: per pair of components its
+  shortest pair (ties: the first in pair order), Prim's tree on those from component 0 (ties:
+  the lowest component), kept only when it is the one minimum spanning tree by more than the
+  margin and its tied pairs are Gabriel, the same comparisons on the same doubles (np.hypot
+  and numba's math.hypot are both the C library's hypot).
+
+tests/test_graph_kernels.py compares each with the numpy code.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+Array = np.ndarray
+
+
+@numba.njit(cache=True)
+def vertex_pairs(
+    pts: Array,
+    lo_x: float,
+    lo_y: float,
+    side: float,
+    nbx: int,
+    nby: int,
+    ptr: Array,
+    vert: Array,
+    vx: Array,
+    vy: Array,
+    rr: float,
+    margin: float,
+) -> tuple[bool, Array, Array]:
+    """(decided, vertex, point) of the points ``pts`` (n, 2) within r (rr = r * r) of the vertices
+    (vx, vy) listed in bins ``ptr``/``vert``; decided False when some pair is within
+    ``margin`` of rr (then the caller asks the kd-tree)."""
+    n = len(pts)
+    b = np.empty(n, np.int64)
+    total = 0
+    for j in range(n):
+        cx = (pts[j, 0] - lo_x) / side
+        cy = (pts[j, 1] - lo_y) / side
+        cx = min(max(cx, 0.0), nbx - 1.0)  # np.clip, then the cast truncates
+        cy = min(max(cy, 0.0), nby - 1.0)
+        b[j] = np.int64(cy) * nbx + np.int64(cx)
+        total += ptr[b[j] + 1] - ptr[b[j]]
+    vi = np.empty(total, np.int64)
+    pj = np.empty(total, np.int64)
+    m = 0
+    for j in range(n):
+        for t in range(ptr[b[j]], ptr[b[j] + 1]):
+            v = vert[t]
+            dx = vx[v] - pts[j, 0]
+            dy = vy[v] - pts[j, 1]
+            d2 = dx * dx + dy * dy
+            if abs(d2 - rr) <= margin:
+                return False, vi[:0], pj[:0]
+            if d2 <= rr:
+                vi[m] = v
+                pj[m] = j
+                m += 1
+    return True, vi[:m], pj[:m]
+
+
+@numba.njit(cache=True)
+def components(n: int, u: Array, v: Array) -> tuple[int, Array]:
+    """(count, labels) of graph._n_components: labels in the order of the smallest vertex."""
+    p = np.arange(n)
+    for e in range(len(u)):
+        a, b = u[e], v[e]
+        while p[a] != a:
+            a = p[a]
+        while p[b] != b:
+            b = p[b]
+        if a < b:
+            p[b] = a
+        elif b < a:
+            p[a] = b
+    labels = np.empty(n, np.int64)
+    count = 0
+    for x in range(n):  # a root is its component's smallest vertex: met first, numbered first
+        r = x
+        while p[r] != r:
+            r = p[r]
+        p[x] = r
+        if r == x:
+            labels[x] = count
+            count += 1
+        else:
+            labels[x] = labels[r]
+    return count, labels
+
+
+@numba.njit(cache=True)
+def survivors(
+    edges: Array, alive: Array, positions: Array, small: int, prim: int
+) -> tuple[Array, int, Array, int]:
+    """(surviving base edges, component count, the join's vertex pairs, status) of
+    ``pruning._surviving``: status 1 with the join found on all pairs (or none needed), 0 when
+    the numpy code's other joins decide (more than ``small`` survivors or ``prim`` components,
+    or a tree not unique)."""
+    nv = len(alive)
+    local = np.full(nv, -1, np.int64)
+    n = 0
+    for x in range(nv):
+        if alive[x]:
+            local[x] = n
+            n += 1
+    idx = np.empty(n, np.int64)
+    for x in range(nv):
+        if alive[x]:
+            idx[local[x]] = x
+    keep = np.zeros(len(edges), np.bool_)
+    k = 0
+    for e in range(len(edges)):
+        if alive[edges[e, 0]] and alive[edges[e, 1]]:
+            keep[e] = True
+            k += 1
+    sub = np.empty((k, 2), np.int64)
+    lu = np.empty(k, np.int64)
+    lv = np.empty(k, np.int64)
+    k = 0
+    for e in range(len(edges)):
+        if keep[e]:
+            sub[k, 0], sub[k, 1] = edges[e, 0], edges[e, 1]
+            lu[k], lv[k] = local[edges[e, 0]], local[edges[e, 1]]
+            k += 1
+    ncomp, labels = components(n, lu, lv)
+    none = np.zeros((0, 2), np.int64)
+    if ncomp <= 1:
+        return sub, ncomp, none, 1
+    if n > small or ncomp > prim:
+        return sub, ncomp, none, 0
+    pts = np.empty((n, 2))
+    big = 0.0
+    for i in range(n):
+        pts[i, 0], pts[i, 1] = positions[idx[i], 0], positions[idx[i], 1]
+        big = max(big, abs(pts[i, 0]), abs(pts[i, 1]))
+    margin = 1e-9 * (1.0 + big)
+    # per component pair (key = min * ncomp + max) its shortest pair, the first in pair order
+    nk = ncomp * ncomp
+    best_i = np.full(nk, -1, np.int64)
+    best_j = np.full(nk, -1, np.int64)
+    best_w = np.full(nk, np.inf)
+    for i in range(n):
+        for j in range(i + 1, n):
+            a, b = labels[i], labels[j]
+            if a == b:
+                continue
+            key = min(a, b) * ncomp + max(a, b)
+            d = math.hypot(pts[i, 0] - pts[j, 0], pts[i, 1] - pts[j, 1])
+            if d < best_w[key]:
+                best_w[key], best_i[key], best_j[key] = d, i, j
+    # Prim from component 0 on the dense matrix of w = length + 1 (pruning._prim)
+    dist = np.full((ncomp, ncomp), np.inf)
+    for key in range(nk):
+        if best_i[key] >= 0:
+            a, b = labels[best_i[key]], labels[best_j[key]]
+            dist[a, b] = dist[b, a] = best_w[key] + 1.0
+    path_max = np.zeros((ncomp, ncomp))
+    done = np.zeros(ncomp, np.bool_)
+    done[0] = True
+    near = dist[0].copy()
+    src = np.zeros(ncomp, np.int64)  # the tree end of near[c]'s edge
+    tree_key = np.empty(ncomp - 1, np.int64)
+    for step in range(ncomp - 1):
+        c, cw = -1, np.inf
+        for x in range(ncomp):
+            if not done[x] and near[x] < cw:
+                c, cw = x, near[x]
+        if c < 0:  # the candidate pairs do not connect the components
+            return sub, ncomp, none, 0
+        par = src[c]
+        for x in range(ncomp):
+            if done[x]:
+                path_max[c, x] = path_max[x, c] = max(path_max[par, x], cw)
+        tree_key[step] = min(par, c) * ncomp + max(par, c)
+        done[c] = True
+        for x in range(ncomp):
+            if dist[c, x] < near[x]:
+                near[x], src[x] = dist[c, x], c
+    in_tree = np.zeros(nk, np.bool_)
+    for step in range(ncomp - 1):
+        in_tree[tree_key[step]] = True
+    for key in range(nk):  # every other component pair longer than the tree path it closes
+        if best_i[key] >= 0 and not in_tree[key]:
+            a, b = key // ncomp, key % ncomp
+            if not dist[a, b] > path_max[a, b] + margin:
+                return sub, ncomp, none, 0
+    # every pair within the margin of its tree edge's length must be Gabriel
+    for i in range(n):
+        for j in range(i + 1, n):
+            a, b = labels[i], labels[j]
+            if a == b:
+                continue
+            key = min(a, b) * ncomp + max(a, b)
+            if not in_tree[key]:
+                continue
+            d = math.hypot(pts[i, 0] - pts[j, 0], pts[i, 1] - pts[j, 1])
+            if not d <= best_w[key] + margin:
+                continue
+            mx, my = 0.5 * (pts[i, 0] + pts[j, 0]), 0.5 * (pts[i, 1] + pts[j, 1])
+            rad = 0.5 * d + margin
+            for x in range(n):
+                if x != i and x != j and math.hypot(pts[x, 0] - mx, pts[x, 1] - my) <= rad:
+                    return sub, ncomp, none, 0
+    extra = np.empty((ncomp - 1, 2), np.int64)
+    for step in range(ncomp - 1):
+        key = tree_key[step]
+        extra[step, 0], extra[step, 1] = best_i[key], best_j[key]
+    return sub, ncomp, extra, 1

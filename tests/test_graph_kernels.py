@@ -1,0 +1,151 @@
+"""G_k's compiled loops (searchopt._jit_graph) against pruning.py's numpy code: the same pairs in
+the same order, the same components and the same graph, edge for edge, on random lattices,
+the paper's included (exact ties on the square lattice, ties rounding breaks on the hex one)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from searchopt import jit
+from searchopt import pruning as pruning
+from searchopt.graph import Graph, _n_components, hex_lattice, square_lattice
+from searchopt.pruning import _VertexBins, dynamic_graph, pruning_mass
+
+pytestmark = pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
+if jit.AVAILABLE:
+    K = jit.compiled_graph()  # imports numba: jit.started()
+
+R_FOR = 3.0
+BASES = {
+    "hex": hex_lattice(30.0, 24.0, R_FOR),
+    "square": square_lattice(30.0, 24.0, R_FOR),
+    "paper-hex": hex_lattice(75.0, 75.0, R_FOR),
+    "paper-sq": square_lattice(75.0, 75.0, R_FOR),
+}
+
+
+def _both(monkeypatch: pytest.MonkeyPatch, f, *args):  # type: ignore[no-untyped-def]
+    """f(*args) with the compiled loops, then with numpy's."""
+    out = []
+    for on in (True, False):
+        monkeypatch.setattr(jit, "started", lambda on=on: on)
+        pruning._LAST.clear()  # dynamic_graph would hand back the graph it just made
+        out.append(f(*args))
+    return out
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.sampled_from([0.7, 3.0, 0.02]))
+def test_vertex_pairs_are_the_bins_pairs_in_order(seed: int, r: float) -> None:
+    rng = np.random.default_rng(seed)
+    g = BASES["hex"]
+    act = np.flatnonzero(rng.random(len(g.positions)) < 0.7)
+    pos = g.positions[act if act.size else [0]]
+    pts = np.column_stack([rng.uniform(-10, 40, 2000), rng.uniform(-10, 30, 2000)])
+    near = pos[rng.integers(len(pos), size=200)] + rng.uniform(-1.2 * r, 1.2 * r, (200, 2))
+    pts = np.concatenate([pts, near])
+    bins = _VertexBins(pos, r, np.zeros(len(pos)))
+    with pytest.MonkeyPatch.context() as mp:
+        got, want = _both(mp, bins.pairs, pts)
+        assert got is not None and want is not None and len(want[0]) > 20
+        for a, b in zip(got, want, strict=True):
+            assert a.dtype == b.dtype and a.tobytes() == b.tobytes()  # order too: bincount's
+        # a point exactly r from a vertex: neither decides it
+        edge = np.concatenate([pts, pos[:1] + [[r, 0.0]]])
+        assert _both(mp, bins.pairs, edge) == [None, None]
+        empty = _both(mp, bins.pairs, np.zeros((0, 2)))
+        assert [len(e[0]) for e in empty] == [0, 0]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(1, 60), st.floats(0.0, 3.0))
+def test_components_are_n_components(seed: int, n: int, density: float) -> None:
+    rng = np.random.default_rng(seed)
+    e = rng.integers(n, size=(int(density * n), 2))
+    e = e[e[:, 0] != e[:, 1]].reshape(-1, 2)
+    count, labels = K.components(n, e[:, 0].copy(), e[:, 1].copy())
+    want = _n_components(n, e)
+    assert count == want[0] and labels.tolist() == want[1].tolist()
+
+
+def test_components_by_hand() -> None:
+    # 0-3, 1-4-2, 5 alone: components in the order of their smallest vertex
+    count, labels = K.components(6, np.array([3, 4, 2]), np.array([0, 1, 4]))
+    assert count == 3 and labels.tolist() == [0, 1, 1, 0, 1, 2]
+
+
+def _alive(base: Graph, rng: np.random.Generator, p: float) -> np.ndarray:
+    alive = base.active & (rng.random(len(base.positions)) < p)
+    if rng.random() < 0.5:  # clustered survivors: few components, long joins
+        c = base.positions[rng.integers(len(base.positions), size=int(rng.integers(1, 5)))]
+        d = np.linalg.norm(base.positions[:, None] - c[None], axis=2).min(axis=1)
+        alive = base.active & (d < rng.uniform(2, 12))
+    if alive.sum() == 0:
+        alive[0] = True
+    return alive
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.sampled_from(sorted(BASES)), st.floats(0.02, 0.9))
+def test_compiled_graph_is_numpys(seed: int, name: str, p: float) -> None:
+    base = BASES[name]
+    alive = _alive(base, np.random.default_rng(seed), p)
+    with pytest.MonkeyPatch.context() as mp:
+        got, want = _both(mp, dynamic_graph, base, alive.astype(float), 0.5, [], 0)
+    assert got.active.tobytes() == want.active.tobytes()
+    assert got.edges.tobytes() == want.edges.tobytes() and got.edges.shape == want.edges.shape
+
+
+def test_compiled_join_decides_or_hands_back() -> None:
+    # decided in the kernel: a few components of a few survivors (the paper's G_k); handed
+    # back to numpy: more than SMALL survivors (Delaunay), and a tie only Delaunay can break
+    from searchopt.config import load_scenario
+    from searchopt.resources import scenario_path
+    from searchopt.world import World
+
+    world = World.from_scenario(load_scenario(scenario_path("paper")), agents=4, seed=1)
+    base, alive = world.base, world.graph.active.copy()
+    sub, ncomp, extra, done = K.survivors(base.edges, alive, base.positions, 256, 64)
+    assert ncomp >= 2 and done == 1 and len(extra) == ncomp - 1
+    idx = np.flatnonzero(alive)
+    want = pruning._join(
+        base.positions[idx],
+        _n_components(idx.size, np.searchsorted(idx, sub))[1],
+        ncomp,
+        pruning._all_pairs(idx.size),
+        only_unique=True,
+    )
+    assert want is not None and extra.tolist() == want.tolist()
+    base = BASES["paper-hex"]
+    x = base.positions[:, 0]
+    many = base.active & ((x < 30) | (x > 40))  # two halves: a join, too many for all pairs
+    assert many.sum() > 256
+    assert K.survivors(base.edges, many, base.positions, 256, 64)[1] == 2
+    assert K.survivors(base.edges, many, base.positions, 256, 64)[3] == 0
+    # four single vertices on a unit square: four spanning trees of the sides, not unique
+    sq = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+    none = np.zeros((0, 2), np.int64)
+    assert K.survivors(none, np.ones(4, bool), sq, 256, 64)[1:] == (4, pytest.approx([]), 0)
+    # three: 0-1 (1) and 0-2 (1.5) beat 1-2 (1.80), grown from 0 in Prim's order
+    tri = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.5]])
+    sub, ncomp, extra, done = K.survivors(none, np.ones(3, bool), tri, 256, 64)
+    assert (ncomp, done) == (3, 1) and extra.tolist() == [[0, 1], [0, 2]]
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(0, 400), st.sampled_from([0, 12, 60]))
+def test_compiled_pruning_mass_is_numpys(seed: int, n_parts: int, min_v: int) -> None:
+    rng = np.random.default_rng(seed)
+    g = hex_lattice(30.0, 20.0, R_FOR)
+    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
+    cw = rng.random(300) * (rng.random(300) < 0.5)
+    parts = np.column_stack([rng.uniform(0, 30, n_parts), rng.uniform(0, 20, n_parts)])
+    pw = rng.random(n_parts)
+    keep = [int(rng.integers(len(g.positions)))]
+    for t in [0.5, 1e-12, 1e9]:
+        with pytest.MonkeyPatch.context() as mp:
+            got, want = _both(mp, pruning_mass, g, cells, cw, parts, pw, R_FOR, t, keep, min_v)
+        assert got.tobytes() == want.tobytes()
