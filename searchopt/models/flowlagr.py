@@ -163,18 +163,26 @@ class FlowLagrangian:
         v[self.ucol[du > 0]] = 1.0
         return total, self.h - self.a @ v
 
-    def fix(self, cost: Array, const: float, y: Array, inc: float) -> tuple[float, Array]:
+    def fix(
+        self,
+        cost: Array,
+        const: float,
+        y: Array,
+        inc: float,
+        rounds: int = ROUNDS,
+        steps: int = STEPS,
+    ) -> tuple[float, Array]:
         """Lagrangian fixing against the incumbent ``inc``: (L, dead), L >= the value of every
         plan of the leaf that uses no dead arc, and every plan through a dead arc at most
         ``inc``; so the leaf's optimum is at most max(inc, L), and at most max(inc, the LP
-        with the dead arcs' flows fixed at 0). Rounds of :data:`STEPS` projected subgradient
+        with the dead arcs' flows fixed at 0). ``rounds`` of ``steps`` projected subgradient
         steps (Polyak's step to ``inc``), each followed by the fixing test of every arc: the
         best path through it, L(y) + (that path - its route's longest path) <= inc. ``dead``
         marks the leaf's columns (the arcs' flows) fixed at 0; ``const`` the route constant."""
         best = math.inf
         margin = 1e-9 * (abs(inc) + float(np.abs(cost).max(initial=0.0)))  # (rounding)
-        for _ in range(ROUNDS):
-            for _ in range(STEPS):
+        for _ in range(rounds):
+            for _ in range(steps):
                 lag, g = self.value(cost, y)
                 best = min(best, lag + const)
                 gg = float(g @ g)

@@ -23,7 +23,7 @@ from ..budget import Budget, gap_tolerance
 from .flowlagr import FlowLagrangian, coupling_duals
 from .highsutil import configured, joint, limit, matrix, option, pass_model, run
 from .jointmodel import ModelData, X, Z
-from .seqflow import LeafFlow
+from .seqflow import FLOW, LeafFlow
 
 Array = np.ndarray
 # the compact route-fixed MIP runs first for this long (s): small ones close in it (0.1 s on
@@ -48,6 +48,8 @@ class Pending:
     bound: float
     scale: float  # the costs HiGHS holds are c / scale
     floor: float = -math.inf  # the incumbent its arcs were fixed against (flowlagr.py)
+    duals: Array | None = None  # if it was fixed: its LP's coupling duals (>= 0, row order)
+    ub: Array | None = None  # its columns' upper bounds (0: fixed)
 
 
 class RouteFixed:
@@ -156,7 +158,7 @@ class RouteFixed:
         val, bnd, vals, pend = self.leaf_bound(combo, deadline, inc, rel_gap, abs_gap)
         if pend is None:
             return val, bnd, vals
-        val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
+        val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap, max(inc, val))
         if vals2 is not None and val2 > val:
             val, vals = val2, vals2
         return val, min(bnd, bnd2), vals
@@ -193,7 +195,7 @@ class RouteFixed:
         if pend is not None and FIRST_FLOW_MIP_AT_ONCE and not self.flow_mip_run:
             # the first flow MIP of a solve does not wait: its plan is the incumbent that the
             # Lagrangian fixing of the later leaves needs (exact-tried.md, eighth session)
-            val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap)
+            val2, bnd2, vals2 = self.flow_mip(pend, deadline, rel_gap, abs_gap, max(inc, val))
             if vals2 is not None and val2 > val:
                 val, vals = val2, vals2
             return val, min(bnd, bnd2), vals, None
@@ -239,18 +241,40 @@ class RouteFixed:
         if b <= inc + gap_tolerance(b, rel_gap, abs_gap):
             self.stats["flow_pruned"] += 1
             return b, None
-        return b, Pending(combo, lf, h, const, b, scale, floor)
+        y = np.maximum(np.asarray(h.getSolution().row_dual)[lf.kinds != FLOW] * scale, 0.0)
+        fixed = floor > -math.inf
+        return b, Pending(combo, lf, h, const, b, scale, floor, y if fixed else None, ub)
 
     def flow_mip(
-        self, pend: Pending, deadline: float, rel_gap: float, abs_gap: float
+        self,
+        pend: Pending,
+        deadline: float,
+        rel_gap: float,
+        abs_gap: float,
+        inc: float = -math.inf,
     ) -> tuple[float, float, Array | None]:
         """(value, bound, values) of the flow MIP of a leaf whose flow LP is solved (its root
         LP by interior point too); the bound is at most the LP's, and at least the incumbent
-        its arcs were fixed against."""
+        its arcs were fixed against. If its LP ran with arcs fixed, more are fixed first
+        against the incumbent ``inc`` at that LP's own duals (:meth:`FlowLagrangian.fix`, no
+        steps; not after an unfixed LP: on the first slew leaf, against the coupled plan, the
+        MIP went from 2.7 to 6-8 s with 1-2 % of its arcs fixed, exact-tried.md, eighth
+        session)."""
         h, lf = pend.highs, pend.flow
         self.flow_mip_run = True
         if time.perf_counter() >= deadline or interrupt.requested():
             return -math.inf, pend.bound, None
+        if math.isfinite(inc) and pend.duals is not None and pend.ub is not None:
+            fl = FlowLagrangian(lf)
+            fl.dead = pend.ub[fl.var] == 0.0
+            cost, const = lf.cost(self.c)
+            _, dead = fl.fix(cost, const, pend.duals, inc, rounds=1, steps=0)
+            new = np.flatnonzero(dead & (pend.ub > 0)).astype(np.int32)
+            if len(new):
+                h.changeColsBounds(len(new), new, np.zeros(len(new)), np.zeros(len(new)))
+                pend.ub[new] = 0.0
+                pend.floor = max(pend.floor, inc)
+            self.stats["mip_fixed"] += len(new)
         h.setOptionValue("solver", "choose")
         h.setOptionValue("mip_lp_solver", "ipm")
         for name, val in self.budget.options.items():

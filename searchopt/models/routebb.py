@@ -71,6 +71,7 @@ class RouteBranching:
             "leaf_skipped": 0,
             "lagrangians": 0,
             "lagr_pruned": 0,
+            "mip_fixed": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
@@ -82,6 +83,7 @@ class RouteBranching:
         # they force to 0, :meth:`_dead`); the positive and negative parts of the rows
         self.cur = (np.zeros(md.n), md.ub.astype(float))
         self.parts: tuple[sp.csr_matrix, sp.csr_matrix] | None = None
+        self.last_y: Array | None = None  # row duals of the last node LP (under the flow)
 
     # ---- Backend ---------------------------------------------------------------------------
     def set_objective(self, c: Array) -> None:
@@ -147,7 +149,7 @@ class RouteBranching:
             _, _, key, _ = heapq.heappop(heap)
             if key in waiting:  # a leaf's flow MIP (its flow LP did not prune it)
                 pw = waiting.pop(key)
-                val, bnd, vals = self.fixed.flow_mip(pw, deadline, rel_gap, abs_gap)
+                val, bnd, vals = self.fixed.flow_mip(pw, deadline, rel_gap, abs_gap, inc)
                 seen[pw.combo] = min(seen[pw.combo], bnd)
                 if vals is not None and val > inc:
                     inc, best = val, vals
@@ -160,7 +162,17 @@ class RouteBranching:
             if again:
                 b, v, y = known.pop(key)
             else:
+                if self.flow and self.last_y is not None and math.isfinite(inc):
+                    # the weak-duality bound again, from the last node LP's duals (a sibling's
+                    # or a cousin's, usually): a node it closes needs no LP of its own
+                    kb = float(self._dual_bounds(self.last_y, [fix])[0])
+                    if kb <= inc + tol(kb):
+                        closed = max(closed, kb)
+                        self.stats["dual_pruned"] += 1
+                        continue
                 b, v = self._lp(fix, deadline)
+                if self.flow and v is not None:
+                    self.last_y = y = self._duals()
             if v is None:
                 if b == math.inf:  # the LP hit the time limit: keep the parent's bound
                     heapq.heappush(heap, (nb, depth, count, fix))
