@@ -34,7 +34,9 @@ Event = tuple[float, "Array | None", "float | None"]
 # ---- the solve loop shared by the backends ------------------------------------------------
 @dataclass
 class Master:
-    status: str  # optimal | time_limit | interrupted | infeasible | error
+    # optimal | time_limit | interrupted | infeasible | error, or partial: solutions only and
+    # no bound (a backend's first phase, CP-SAT's route-fixed one); the loop solves again
+    status: str
     values: Array | None
     bound: float | None
     reason: str = ""
@@ -196,6 +198,10 @@ def _optimise(
         if res.status == "time_limit":
             status = "time_limit"
             break
+        if res.status == "partial":  # the master again, from (lambda at) its best plan
+            if md.rate:
+                lam = max(lam, best_ev.objective)
+            continue
         if budget.closed(best_ev.objective, bound):
             status = "optimal"
             break

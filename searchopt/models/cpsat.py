@@ -32,6 +32,7 @@ from .jointmodel import ModelData, Row, T, U
 
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
+ROUTE_PHASE = 0.2  # at most this share of the first master's time for the route-fixed phase
 
 
 def _option(p: Any, k: str, v: Any) -> None:
@@ -53,9 +54,9 @@ def _option(p: Any, k: str, v: Any) -> None:
 class _Recorder(cp_model.CpSolverSolutionCallback):
     """Each improving solution as an :data:`~searchopt.models.common.Event` (unscaled values)."""
 
-    def __init__(self, backend: CpsatBackend) -> None:
+    def __init__(self, backend: CpsatBackend, bounds: bool = True) -> None:
         super().__init__()
-        self.b = backend
+        self.b, self.bounds = backend, bounds
 
     def on_solution_callback(self) -> None:
         b = self.b
@@ -63,7 +64,7 @@ class _Recorder(cp_model.CpSolverSolutionCallback):
             (
                 time.perf_counter(),
                 b.values(self.response_proto),
-                b.unscale(self.best_objective_bound),
+                b.unscale(self.best_objective_bound) if self.bounds else None,
             )
         )
 
@@ -77,12 +78,27 @@ class CpsatBackend:
     the repeated fields. Variable j of :class:`~searchopt.models.jointmodel.ModelData` is proto
     variable j; with ``first_looks`` the J10 rows' f variables follow (:mod:`.cpsat_cuts`,
     opt-in: slower in CP-SAT although its LP is tighter).
+
+    ``route_phase`` (default: under slew, ``md.n_slew_rows > 0``): the first solve is the master
+    with the hint's routes fixed, a "partial" master whose best plan the loop takes as its
+    incumbent, lambda and next hint (:meth:`_route_fixed`; models/README.md "CP-SAT
+    parameters"). Under slew GBMPS's schedules are far below the route-fixed optima, and CP-SAT
+    found its own hint's routes' optimum in a tenth of its full solve; without slew the second
+    CP-SAT start cost more than it saved on the small instances (exact-tried.md, "CP-SAT within
+    3x, fifth session").
     """
 
     def __init__(
-        self, md: ModelData, budget: Budget, hint: Array | None = None, first_looks: bool = False
+        self,
+        md: ModelData,
+        budget: Budget,
+        hint: Array | None = None,
+        first_looks: bool = False,
+        route_phase: bool | None = None,
     ) -> None:
         self.md, self.budget = md, budget
+        # the route-fixed first phase (:meth:`_route_fixed`): by default under slew only
+        self.route_phase = md.n_slew_rows > 0 if route_phase is None else route_phase
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
         self.S = SCALE / (big if big > 0 else 1.0)
@@ -181,6 +197,39 @@ class CpsatBackend:
     def solve(
         self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
     ) -> Master:
+        if self.route_phase and start is not None:
+            self.route_phase = False  # once, on the first master's hint
+            return self._route_fixed(start, ROUTE_PHASE * time_limit, rel_gap, abs_gap)
+        return self._run(time_limit, start, rel_gap, abs_gap)
+
+    def _route_fixed(
+        self, start: Array, time_limit: float, rel_gap: float, abs_gap: float
+    ) -> Master:
+        """The master with every agent's route fixed at the hint's (z's domain [1, 1]): a
+        "partial" master (:class:`~searchopt.models.common.Master`), its solutions plans of the
+        full model at least as good as the hint, its bound none (it is not one of the full
+        master); the loop then solves the master again from its best plan."""
+        zs = (self.md.z0 + np.flatnonzero(start[self.md.z0 : self.md.y0] > 0.5)).tolist()
+        var = self.m.model_proto.variables
+        for j in zs:
+            var[j].domain[0] = 1
+        try:
+            res = self._run(time_limit, start, rel_gap, abs_gap, bounds=False)
+        finally:
+            for j in zs:
+                var[j].domain[0] = 0
+        if res.status in ("error", "infeasible", "interrupted"):
+            return res
+        return Master("partial", res.values, None)
+
+    def _run(
+        self,
+        time_limit: float,
+        start: Array | None,
+        rel_gap: float,
+        abs_gap: float,
+        bounds: bool = True,
+    ) -> Master:
         self.m.clear_hints()  # (a reference taken before a clear is detached from the model)
         hint = self.m.model_proto.solution_hint
         if start is not None:
@@ -218,10 +267,11 @@ class CpsatBackend:
         p.catch_sigint_signal = False  # its own handler aborts when the solve runs in a thread
         for k, v in self.budget.options.items():
             _option(p, k, v)
-        sol.best_bound_callback = lambda b: self.events.append(
-            (time.perf_counter(), None, self.unscale(b))
-        )
-        rec = _Recorder(self)
+        if bounds:
+            sol.best_bound_callback = lambda b: self.events.append(
+                (time.perf_counter(), None, self.unscale(b))
+            )
+        rec = _Recorder(self, bounds)
         st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
         r = sol.response_proto
         self.solves.append(

@@ -1,0 +1,105 @@
+"""CP-SAT's route-fixed first phase (models/cpsat.py, README "CP-SAT parameters"): on seeded tiny
+instances its plan flies the hint's routes, is feasible and scored by ``evaluate`` at least as
+high as the coupled plan, and equals the best plan on those routes found by enumeration; the
+master it returns carries no bound, and the loop then proves the same optimum as brute force."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from searchopt.budget import Budget
+from searchopt.evaluate import evaluate
+from searchopt.looks import build_looks
+from searchopt.models import bruteforce, common, cpsat, jointmodel
+from searchopt.plan import AgentPlan, Plan
+from searchopt.problem import HorizonProblem
+
+from .test_models_exact import close, config, tiny
+
+# constant P_D (no OA cuts: the route-fixed master's optimum is then the true best plan on the
+# routes), few enough plans on one route per agent to score each by evaluate
+SEEDS = [
+    s for s in range(80) if not config(s)["falloff"] and bruteforce.count(tiny(s), 3_000) <= 3_000
+][:14]
+
+
+def best_on_routes(pr: HorizonProblem, routes: list[int]) -> float:
+    """The best objective over every slew-feasible plan that flies ``routes``, by evaluate."""
+    lt = build_looks(pr)
+    per_agent = [
+        [ch for r, ch in bruteforce.agent_schedules(lt, a) if r == routes[a]]
+        for a in range(pr.n_agents)
+    ]
+    best = -np.inf
+    for combo in itertools.product(*per_agent):
+        plan = Plan(
+            tuple(
+                AgentPlan(
+                    pr.routes(a)[routes[a]].path,
+                    tuple(
+                        None if c < 0 else (float(lt.cand_aim[c][0]), float(lt.cand_aim[c][1]))
+                        for c in ch
+                    ),
+                )
+                for a, ch in enumerate(combo)
+            )
+        )
+        best = max(best, evaluate(pr, plan).objective)
+    return float(best)
+
+
+def test_enough_instances() -> None:
+    assert len(SEEDS) >= 10
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int) -> None:
+    pr = tiny(seed)
+    lt = build_looks(pr)
+    start = common.warm_start(pr, lt)
+    md = jointmodel.build_model(pr, lt)
+    budget = Budget(time_limit=30)
+    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=True)
+    lam = evaluate(pr, start).objective if md.rate else 0.0
+    be.set_objective(md.c_reward - lam * md.c_time)
+    res = be.solve(30.0, md.encode(start), *common.master_gaps(md, budget, lam))
+    assert res.status == "partial" and res.bound is None and res.values is not None
+    plan = md.decode(res.values)
+    assert [ap.path for ap in plan.agents] == [ap.path for ap in start.agents]
+    got = evaluate(pr, plan).objective  # raises if the plan is infeasible
+    assert got >= evaluate(pr, start).objective * (1 - 1e-12)
+    routes = [
+        next(r for r, rt in enumerate(pr.routes(a)) if rt.path == ap.path)
+        for a, ap in enumerate(plan.agents)
+    ]
+    assert close(got, best_on_routes(pr, routes)), (got, best_on_routes(pr, routes))
+    # the second call is the full master (no phase again); the whole loop proves brute force's
+    full = be.solve(30.0, md.encode(plan), *common.master_gaps(md, budget, lam))
+    assert full.status == "optimal" and full.bound is not None
+
+
+@pytest.mark.parametrize("seed", SEEDS[:8])
+def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
+    """With the phase (one loop iteration more), the proven optimum is brute force's; the
+    default runs it under slew only."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr).objective
+    budget = Budget(time_limit=30)
+    for phase in (True, None):
+        res, be = common.solve_exact(
+            pr,
+            budget,
+            "cpsat",
+            lambda md, start, phase=phase: cpsat.CpsatBackend(
+                md, budget, md.encode(start), route_phase=phase
+            ),
+        )
+        assert res.status == "optimal" and close(res.objective, best)
+        assert res.bound is not None and res.bound >= best * (1 - 1e-6)
+        assert len(be.solves) == res.info["iterations"]
+        ran = phase or be.md.n_slew_rows > 0
+        assert not be.route_phase  # spent (or never on)
+        assert int(res.info["iterations"]) >= (2 if ran else 1)  # type: ignore[call-overload]
