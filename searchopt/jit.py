@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import sys
+from functools import cache
 from importlib.util import find_spec
 from types import ModuleType
 
@@ -25,6 +26,7 @@ def started() -> bool:
     return AVAILABLE and "numba" in sys.modules
 
 
+@cache  # a dict lookup per call, not an import statement
 def compiled_walk() -> ModuleType:
     """The compiled random-walk prediction of the particles (``walk``): :mod:`._jit_walk`."""
     from . import _jit_walk
@@ -32,6 +34,7 @@ def compiled_walk() -> ModuleType:
     return _jit_walk
 
 
+@cache  # a dict lookup per call, not an import statement
 def compiled_routes() -> ModuleType:
     """The compiled route tree below an agent's committed stretch (``tree``):
     :mod:`._jit_routes`."""
@@ -40,6 +43,7 @@ def compiled_routes() -> ModuleType:
     return _jit_routes
 
 
+@cache  # a dict lookup per call, not an import statement
 def compiled_graph() -> ModuleType:
     """The compiled loops of G_k (``vertex_pairs``, ``survivors``): :mod:`._jit_graph`."""
     from . import _jit_graph

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import weakref
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -90,7 +91,7 @@ class RouteTree:
                 return r
         raise KeyError(path)
 
-    @property
+    @cached_property  # the tree is frozen: read by every snapshot and path table
     def n_epochs(self) -> int:
         """Epochs 0..n-1 that some route of this tree reaches."""
         if not self.routes:
@@ -217,23 +218,36 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
 
 
 _ADJ_KM: weakref.WeakKeyDictionary[Graph, Array] = weakref.WeakKeyDictionary()
+_PAIR_KM: dict[int, tuple[list[list[float]], dict[int, float]]] = {}  # id(xy) -> (xy, memo)
 
 
 def _adjacency_km(graph: Graph) -> Array:
-    """|q - p| of every CSR entry p -> q of the graph (:func:`_edge_km`'s doubles), per graph."""
+    """|q - p| of every CSR entry p -> q of the graph (:func:`_edge_km`'s doubles), per graph.
+
+    Remembered by vertex pair per list of positions (``graph.xy``, which every G_k shares with
+    its base lattice): a new G_k looks its edges up instead of building coordinate keys.
+    """
     km = _ADJ_KM.get(graph)
     if km is None:
-        start, adj = graph.adjacency
         xy = graph.xy
-        km = np.array(
-            [
-                _edge_km(*xy[v], *xy[u])
-                for v in range(len(start) - 1)
-                for u in adj[start[v] : start[v + 1]]
-            ],
-            float,
-        )
-        _ADJ_KM[graph] = km
+        entry = _PAIR_KM.get(id(xy))
+        if entry is None or entry[0] is not xy:
+            if len(_PAIR_KM) > 64:
+                _PAIR_KM.clear()
+            entry = _PAIR_KM[id(xy)] = (xy, {})  # holds xy: its id is not reused
+        memo = entry[1]
+        if len(memo) > 100_000:  # a bound, as _EDGE_KM's
+            memo.clear()
+        indptr, indices = graph._csr
+        n = len(xy)
+        src = np.repeat(np.arange(n), np.diff(indptr))
+        keys = (src * n + indices).tolist()
+        vals = list(map(memo.get, keys))
+        if None in vals:
+            for i, (k, v, u) in enumerate(zip(keys, src.tolist(), indices.tolist(), strict=True)):
+                if vals[i] is None:
+                    vals[i] = memo[k] = _edge_km(*xy[v], *xy[u])
+        km = _ADJ_KM[graph] = np.array(vals, float)
     return km
 
 

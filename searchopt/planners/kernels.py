@@ -20,11 +20,13 @@ False), the planners use the numpy code: the same plans, without numba's per-pro
 
 from __future__ import annotations
 
+from functools import cache
 from types import ModuleType
 
 from ..jit import AVAILABLE as AVAILABLE  # the one gate (searchopt.jit)
 
 
+@cache  # a dict lookup, not an import statement, per call (a dozen per replan)
 def compiled() -> ModuleType:
     """The compiled loops (greedy, improve, apply_all, route_rewards): module :mod:`._jit`."""
     from . import _jit
@@ -32,6 +34,7 @@ def compiled() -> ModuleType:
     return _jit
 
 
+@cache  # a dict lookup, not an import statement, per call (a dozen per replan)
 def compiled_tasks() -> ModuleType:
     """The compiled task builder of one route (``path_tasks``) and the cloud centres' sums
     (``cloud_sums``): module :mod:`._jit_tasks`."""
@@ -40,6 +43,7 @@ def compiled_tasks() -> ModuleType:
     return _jit_tasks
 
 
+@cache  # a dict lookup, not an import statement, per call (a dozen per replan)
 def compiled_for() -> ModuleType:
     """The compiled FOR(P) element sets (``segment_particles``): :mod:`._jit_for`."""
     from . import _jit_for
