@@ -32,6 +32,36 @@ def _epoch_range(s: float, e: float, step: float) -> tuple[int, int]:
 
 
 @numba.njit(cache=True)
+def along(pts: Array, dist: Array) -> Array:
+    """``routes.along(pts, dist)``: the polyline's arc lengths as ``routes.polyline`` sums
+    them (|d| = sqrt(dx^2 + dy^2), repeated points dropped, a running sum), then numba's
+    np.interp (a facsimile of numpy's, slopes and end cases included) on x and on y."""
+    n = len(pts)
+    keep = np.ones(n, np.bool_)
+    seg = np.zeros(n)
+    for i in range(1, n):
+        ex, ey = pts[i, 0] - pts[i - 1, 0], pts[i, 1] - pts[i - 1, 1]
+        seg[i] = math.sqrt(ex * ex + ey * ey)
+        keep[i] = seg[i] > 0
+    m = 0
+    for i in range(n):
+        m += keep[i]
+    cum, xs, ys = np.empty(m), np.empty(m), np.empty(m)
+    k, run = 0, 0.0
+    for i in range(n):
+        if keep[i]:
+            if k > 0:
+                run = run + seg[i]
+            cum[k], xs[k], ys[k] = run, pts[i, 0], pts[i, 1]
+            k += 1
+    out = np.empty((len(dist), 2))
+    if len(dist):
+        out[:, 0] = np.interp(dist, cum, xs)
+        out[:, 1] = np.interp(dist, cum, ys)
+    return out
+
+
+@numba.njit(cache=True)
 def tree(
     indptr: Array,
     indices: Array,

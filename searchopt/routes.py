@@ -260,8 +260,9 @@ def _compiled_tree(
     lc: float,
     ep0: tuple[int, ...],
 ) -> RouteTree:
-    """:func:`route_tree` below the root by the compiled loop (searchopt._jit_routes.tree):
-    the same paths, node numbering, epochs, arc lengths and positions."""
+    """:func:`route_tree` by the compiled loops (searchopt._jit_routes: ``along`` on the
+    committed stretch, ``tree`` below it): the same paths, node numbering, epochs, arc
+    lengths and positions."""
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
     indptr, indices = graph._csr
     n0 = len(ep0)
@@ -279,7 +280,8 @@ def _compiled_tree(
             n0,
         )
     )
-    uav_nodes = np.concatenate([along(pts, np.asarray(ep0) * step), flat])
+    root = jit.compiled_routes().along(np.array(pts, float), np.asarray(ep0) * step)
+    uav_nodes = np.concatenate([root, flat])
     k_nodes = np.concatenate([np.asarray(ep0, dtype=int), k_flat])
     pl = paths.tolist()
     ends = [lc, *e_km.tolist()]

@@ -149,6 +149,32 @@ def test_compiled_route_tree_is_pythons(seed: int, horizon: int, step: float, tw
 
 
 @pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
+def test_compiled_along_is_numpys() -> None:
+    # bit for bit against along(): random polylines at scales 1e-2..1e2, repeated points, a
+    # single point, arc lengths at the vertices, beyond the end and before the start
+    k = jit.compiled_routes()
+    rng = np.random.default_rng(5)
+    for _ in range(3000):
+        n = int(rng.integers(1, 5))
+        p = rng.normal(0.0, 10.0 ** rng.uniform(-2, 2), (n, 2)) + rng.uniform(0, 75, 2)
+        if n > 1 and rng.random() < 0.3:
+            p[rng.integers(1, n)] = p[rng.integers(0, n)]
+        if rng.random() < 0.1:
+            p[:] = p[0]
+        cum = polyline(p)[0]
+        d = np.arange(int(rng.integers(0, 30))) * rng.uniform(0.05, 3.0)
+        if rng.random() < 0.3:
+            d = np.concatenate([d, cum, [1.5 * cum[-1] + 1.0, -1.0]])
+        want = along(list(p), d)
+        got = k.along(p, np.ascontiguousarray(d, float))
+        assert got.shape == want.shape and got.tobytes() == want.tobytes()
+    # by hand: (0, 0) -> (3, 4) -> (3, 4) -> (3, 10), at 0, 2.5, 5, 8 and past the end (11)
+    p = np.array([[0.0, 0.0], [3.0, 4.0], [3.0, 4.0], [3.0, 10.0]])
+    got = k.along(p, np.array([0.0, 2.5, 5.0, 8.0, 12.0]))
+    assert got.tolist() == [[0.0, 0.0], [1.5, 2.0], [3.0, 4.0], [3.0, 7.0], [3.0, 10.0]]
+
+
+@pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
 def test_compiled_route_tree_of_a_lone_vertex_and_a_dead_end() -> None:
     # no neighbours: the root alone, no route; a path graph 0-1-2: the U-turn at its ends
     jit.compiled_routes()

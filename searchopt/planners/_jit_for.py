@@ -24,8 +24,8 @@ def _compiled(f: Any) -> Any:
 def segment_particles(
     ends: Array, r: float, thr: float, x: Array, y: Array, ids: Array
 ) -> tuple[Array, Array]:
-    """CSR (ptr, ids) of the points (x, y) (ids[j] their element ids) within FOR(P) of each
-    segment ends[i] = (x0, y0, x1, y1), ids ascending; thr = (r + TOL)^2."""
+    """CSR (ptr, ids) of the points (x, y) (ids[j] their element ids, ascending in j) within
+    FOR(P) of each segment ends[i] = (x0, y0, x1, y1), ids ascending; thr = (r + TOL)^2."""
     n = len(x)
     ptr = np.zeros(len(ends) + 1, np.int64)
     out = np.empty(max(16, 4 * n), np.int64)
@@ -81,7 +81,14 @@ def segment_particles(
             grown = np.empty(2 * (m + n_hit), np.int64)
             grown[:m] = out[:m]
             out = grown
-        out[m : m + n_hit] = np.sort(hit[:n_hit])
+        if n_hit * 64 < n:
+            out[m : m + n_hit] = np.sort(hit[:n_hit])
+        else:  # the stamps in point order: ids ascending without a sort (a third of the time)
+            w = m
+            for j in range(n):
+                if stamp[j] == i:
+                    out[w] = ids[j]
+                    w += 1
         m += n_hit
         ptr[i + 1] = m
     return ptr, out[:m]

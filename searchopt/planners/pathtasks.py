@@ -108,13 +108,13 @@ def cloud_centres(pr: HorizonProblem) -> Array:
     track = pr.part_track
     if len(track) > 1 and not (track[1:] >= track[:-1]).all():
         return pr.cloud_centres
-    tracks = np.unique(track)
-    bounds = np.searchsorted(track, tracks).tolist() + [len(track)]
-    out = np.zeros((pr.n_epochs, len(tracks), 2))
+    # the runs of the sorted tracks: np.unique and searchsorted's bounds, without a sort
+    bounds = [0, *(np.flatnonzero(track[1:] != track[:-1]) + 1).tolist(), len(track)]
+    out = np.zeros((pr.n_epochs, len(bounds) - 1, 2))
     pos, w = np.ascontiguousarray(pr.part_pos, float), np.ascontiguousarray(pr.part_w, float)
-    for j in range(len(tracks)):
+    for j in range(len(bounds) - 1):
         lo, hi = bounds[j], bounds[j + 1]
-        wt = pr.part_w[lo:hi]
-        if wt.sum() > 0:  # as HorizonProblem.cloud_centres: the sums over the weights' sum
-            out[:, j] = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi) / wt.sum()
+        total = pr.part_w[lo:hi].sum()
+        if total > 0:  # as HorizonProblem.cloud_centres: the sums over the weights' sum
+            out[:, j] = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi) / total
     return out
