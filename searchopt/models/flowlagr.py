@@ -12,7 +12,8 @@ is at least the flow LP's value (hence the leaf's optimum) for every y >= 0, and
 the LP's optimal row duals (the path polytope of a DAG is integral). The longest paths are one
 vectorised pass over the DAGs' layers (topological ranks) for all routes at once. The
 multipliers are improved by projected subgradient steps (Polyak's step to a target), started
-from those of a solved sibling leaf, matched by the rows' keys (LeafFlow.keys).
+from those of a solved sibling leaf, matched by the rows' keys (LeafFlow.keys); with an
+incumbent, the arcs no plan above it can use are fixed at 0 (:meth:`FlowLagrangian.fix`).
 """
 
 from __future__ import annotations
@@ -25,6 +26,10 @@ from .seqflow import FLOW, LeafFlow
 
 Array = np.ndarray
 ROUNDS, STEPS, THETA = 5, 100, 1.5  # fixing rounds, subgradient steps each, Polyak factor
+# Polyak's steps aim below the incumbent by this many times the first gap L - inc: the dual
+# minimum (the flow LP) is often well below inc, and steps to inc itself shrink as L nears it
+# (slew replay: 6 of 8 leaves pruned by L alone at 2, none at 0; exact-tried.md, eighth session)
+AIM_BELOW = 2.0
 
 
 def coupling_duals(lf: LeafFlow, row_dual: Array) -> tuple[Array, Array]:
@@ -176,10 +181,11 @@ class FlowLagrangian:
         plan of the leaf that uses no dead arc, and every plan through a dead arc at most
         ``inc``; so the leaf's optimum is at most max(inc, L), and at most max(inc, the LP
         with the dead arcs' flows fixed at 0). ``rounds`` of ``steps`` projected subgradient
-        steps (Polyak's step to ``inc``), each followed by the fixing test of every arc: the
-        best path through it, L(y) + (that path - its route's longest path) <= inc. ``dead``
-        marks the leaf's columns (the arcs' flows) fixed at 0; ``const`` the route constant."""
-        best = math.inf
+        steps (Polyak's step to a target :data:`AIM_BELOW` first gaps below ``inc``), each
+        followed by the fixing test of every arc: the best path through it, L(y) + (that
+        path - its route's longest path) <= inc. ``dead`` marks the leaf's columns (the arcs'
+        flows) fixed at 0; ``const`` is the route constant."""
+        best, target = math.inf, -math.inf
         margin = 1e-9 * (abs(inc) + float(np.abs(cost).max(initial=0.0)))  # (rounding)
         for _ in range(rounds):
             for _ in range(steps):
@@ -188,7 +194,9 @@ class FlowLagrangian:
                 gg = float(g @ g)
                 if best <= inc or gg == 0.0:
                     break
-                y = np.maximum(y - THETA * (lag + const - inc) / gg * g, 0.0)
+                if target == -math.inf:
+                    target = inc - AIM_BELOW * (lag + const - inc)
+                y = np.maximum(y - THETA * (lag + const - target) / gg * g, 0.0)
             lag, thr = self.through(cost, y)
             best = min(best, lag + const)
             if best <= inc:
