@@ -119,3 +119,31 @@ def test_route_branching_uses_the_fixing(monkeypatch: pytest.MonkeyPatch) -> Non
         assert res.objective == pytest.approx(best, rel=1e-6, abs=1e-12)
         used += int(res.info["lagrangians"])  # type: ignore[call-overload]
     assert used > 0
+
+
+def test_fixed_flow_mips_reach_every_leaf_optimum_above_the_incumbent() -> None:
+    """RouteFixed.flow_lp with the fixing (start duals from another leaf's flow LP) against an
+    incumbent below each leaf's optimum, then its flow MIP with one just below it (more arcs
+    fixed at the LP's own duals): the MIP still finds the enumerated leaf optimum and its
+    bound is at least it, on 6 tiny slew instances; some MIP fixes arcs."""
+    keys = ("mips", "flow_lps", "flow_pruned", "lagrangians", "lagr_pruned", "mip_fixed")
+    stats = dict.fromkeys(keys, 0)
+    for seed in SLEW[:6]:
+        md, c, leaves = _leaves(seed)
+        rf = leafsolve.RouteFixed(md, Budget(), True, stats)
+        rf.set_objective(c)
+        combos = list(leaves)
+        rf.flow_lp(combos[0], math.inf, -math.inf, 1e-6, 1e-12)  # the start duals
+        for combo in combos[1:]:
+            opt = leaves[combo]
+            tol = 1e-7 * max(1.0, abs(opt))
+            lo, hi = opt - 0.05 * abs(opt) - 1e-6, opt - 1e-7 * max(1.0, abs(opt))
+            b, pend = rf.flow_lp(combo, math.inf, lo, 1e-6, 1e-12)
+            assert b >= opt - tol
+            if pend is None:  # (a bound within the tolerance of lo would be below opt)
+                continue
+            val, bnd, vals = rf.flow_mip(pend, math.inf, 1e-9, 1e-14, hi)
+            assert vals is not None and val == pytest.approx(opt, rel=1e-6, abs=1e-10)
+            assert bnd >= opt - tol
+    assert stats["lagrangians"] > 0
+    assert stats["mip_fixed"] > 0
