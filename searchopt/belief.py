@@ -109,11 +109,13 @@ class Motion:
         if self.kind == "random_walk" and self.noise > 0:
             sd = self.noise * np.sqrt(dt)  # eq (6): increments of sd_e^2 = noise^2 dt_e
             if jit.started() and pos.ndim == 2 and pos.shape[1] == 2:
-                # the same doubles as below in one compiled pass (searchopt._jit_walk), once
-                # a compiled planner has paid numba's start
-                z = jit.compiled_walk().walk(rng, sd, np.ascontiguousarray(pos, float))
-                _fold_into(z, np.array([self.width, self.height]))
-                return z
+                # the same doubles as below, folded too, in one compiled pass
+                # (searchopt._jit_walk), once a compiled planner has paid numba's start
+                hi = np.array([self.width, self.height], float)
+                out: Array = jit.compiled_walk().walk_folded(
+                    rng, sd, np.ascontiguousarray(pos, float), hi
+                )
+                return out
             # in place, same values bit for bit: standard_normal is normal(0, 1)'s stream
             # (0 + 1 x = x), and pos + cumsum is the sum the broadcast copy took (addition commutes)
             z = rng.standard_normal((len(dt), *pos.shape))

@@ -69,6 +69,21 @@ def test_compiled_walk_by_hand() -> None:
     assert np.array_equal(got, want)
 
 
+def test_compiled_fold_is_fold_into() -> None:
+    """walk_folded with sd = 0 folds the start positions: belief._fold's doubles, at 0, -0.0,
+    the borders, their multiples and beyond, and at random far outside."""
+    from searchopt.belief import _fold
+
+    hi = np.array([10.0, 8.0])
+    edge = [0.0, -0.0, 1e-300, -1e-300, 10.0, 8.0, 20.0, 16.0, -10.0, -8.0, 30.0, 24.0]
+    vals = np.array(edge + list(np.random.default_rng(2).uniform(-100, 100, 4000)))
+    pos = np.column_stack([vals, vals[::-1]])
+    got = jit.compiled_walk().walk_folded(np.random.default_rng(0), np.zeros(1), pos, hi)[0]
+    want = _fold(pos, hi)
+    assert got.tobytes() == want.tobytes()  # signs of zeros too
+    assert ((got >= 0) & (got <= hi)).all() and (got == pos).any() and (got != pos).any()
+
+
 @pytest.mark.parametrize(("planner", "compiled"), [("coupled", False), ("decoupled", True)])
 def test_the_walk_is_compiled_only_where_a_compiled_planner_started_numba(
     planner: str, compiled: bool
