@@ -78,10 +78,11 @@ def tree(
     the vertex it came from, -1: none), |committed stretch| = ``lc`` with ``n0`` epochs.
 
     Returns (paths (P, horizon + 1), chains (P, horizon + 1) node ids, then per node after the
-    root: parent, first path with the node, depth (prefix = path[1 : depth + 1]), first epoch,
-    epoch count, start km, end km; the nodes' positions (rows, 2) and epochs in node order;
-    the routes' rows of the positions, root first (root rows 0..n0, then n0 + the nodes'
-    rows), and the CSR cut of those rows per path).
+    root (parent, first path with the node, depth (prefix = path[1 : depth + 1]), first
+    epoch, epoch count, first row of its positions) and (start km, end km); the nodes'
+    positions (rows, 2) and epochs in node order; the routes' rows of the positions, root
+    first (root rows 0..n0, then n0 + the nodes' rows), and the CSR cut of those rows per
+    path).
     """
     paths = np.empty((1, horizon + 1), np.int64)
     edge = np.empty((1, horizon), np.int64)  # CSR entry of each step
@@ -175,18 +176,10 @@ def tree(
             for k in range(ep_count[i]):
                 rows[at + k] = n0 + row[i] + k
             at += ep_count[i]
-    return (
-        paths,
-        chains,
-        parent[:n],
-        first_path[:n],
-        depth[:n],
-        ep_first[:n],
-        ep_count[:n],
-        start_km[:n],
-        end_km[:n],
-        uav,
-        k_flat,
-        rows,
-        cut,
-    )
+    node_i = np.empty((n, 6), np.int64)  # one array of each type: boxing is per array
+    node_f = np.empty((n, 2))
+    for i in range(n):
+        node_i[i, 0], node_i[i, 1], node_i[i, 2] = parent[i], first_path[i], depth[i]
+        node_i[i, 3], node_i[i, 4], node_i[i, 5] = ep_first[i], ep_count[i], row[i]
+        node_f[i, 0], node_f[i, 1] = start_km[i], end_km[i]
+    return paths, chains, node_i, node_f, uav, k_flat, rows, cut

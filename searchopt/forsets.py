@@ -125,25 +125,28 @@ def _per_segment(seg: Array, el: Array, n_seg: int, offset: int = 0) -> list[Arr
     return [e[bounds[i] : bounds[i + 1]] for i in range(n_seg)]
 
 
-_SEG_CELLS: dict[tuple[Any, ...], Array] = {}
+_SEG_CELLS: dict[tuple[Any, ...], dict[tuple[float, ...], Array]] = {}
 
 
 def _segment_cells(pr: HorizonProblem, keys: list[tuple[float, ...]]) -> list[Array]:
     """Cells inside FOR(P) of each segment (end points ``keys``), sorted: geometry only, so
-    they are computed once per segment and grid (bounded cache) and reused by later problems."""
+    they are computed once per segment and grid (bounded cache) and reused by later problems.
+    Kept per (grid, r_for), so that the grid's dataclass hash is taken once per call."""
     r = pr.sensor.r_for
-    tag = (pr.grid, r)
-    todo = [k for k in dict.fromkeys(keys) if (tag, k) not in _SEG_CELLS]
+    if (pr.grid, r) not in _SEG_CELLS and len(_SEG_CELLS) >= 8:
+        _SEG_CELLS.clear()  # a bound on the grids kept, too
+    memo = _SEG_CELLS.setdefault((pr.grid, r), {})
+    todo = [k for k in dict.fromkeys(keys) if k not in memo]
     if todo:
-        if len(_SEG_CELLS) + len(todo) > 20_000:
-            _SEG_CELLS.clear()
+        if len(memo) + len(todo) > 20_000:
+            memo.clear()
         seg, sa, sb, lo, hi = _pieces(np.array(todo, float).reshape(-1, 4), r)
         pi, el, pts = _box_cells(pr, lo, hi)
         near = _near_pieces(pi, pts, sa, sb, r)
         for k, c in zip(todo, _per_segment(seg[pi[near]], el[near], len(todo)), strict=True):
             c.setflags(write=False)
-            _SEG_CELLS[tag, k] = c
-    return [_SEG_CELLS[tag, k] for k in keys]
+            memo[k] = c
+    return [memo[k] for k in keys]
 
 
 def _box_points(pr: HorizonProblem, x: Array, lo: Array, hi: Array) -> tuple[Array, Array]:

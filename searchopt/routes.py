@@ -266,43 +266,32 @@ def _compiled_tree(
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
     indptr, indices = graph._csr
     n0 = len(ep0)
-    paths, chains, parent, first, depth, k0, cnt, s_km, e_km, flat, k_flat, rows, cut = (
-        jit.compiled_routes().tree(
-            indptr,
-            indices,
-            _adjacency_km(graph),
-            graph.positions,
-            agent.committed[-1],
-            -1 if prev is None else prev,
-            horizon,
-            step,
-            lc,
-            n0,
-        )
+    paths, chains, node_i, node_f, flat, k_flat, rows, cut = jit.compiled_routes().tree(
+        indptr,
+        indices,
+        _adjacency_km(graph),
+        graph.positions,
+        agent.committed[-1],
+        -1 if prev is None else prev,
+        horizon,
+        step,
+        lc,
+        n0,
     )
     root = jit.compiled_routes().along(np.array(pts, float), np.asarray(ep0) * step)
-    uav_nodes = np.concatenate([root, flat])
+    uav_nodes = _frozen(np.concatenate([root, flat]))  # its slices are read-only too
     k_nodes = np.concatenate([np.asarray(ep0, dtype=int), k_flat])
     pl = paths.tolist()
-    ends = [lc, *e_km.tolist()]
-    at = np.concatenate([[0], np.cumsum(cnt)]).tolist()
-    nodes = [RouteNode(-1, (), ep0, 0.0, lc, _frozen(uav_nodes[:n0]))]
-    for i, (par, p, d, f, c, s, e) in enumerate(
-        zip(
-            parent.tolist(),
-            first.tolist(),
-            depth.tolist(),
-            k0.tolist(),
-            cnt.tolist(),
-            s_km.tolist(),
-            ends[1:],
-            strict=True,
-        )
-    ):
-        rows_i = uav_nodes[n0 + at[i] : n0 + at[i] + c]
+    nodes = [RouteNode(-1, (), ep0, 0.0, lc, uav_nodes[:n0])]
+    ends = [lc]
+    for (par, p, d, f, c, at), (s, e) in zip(node_i.tolist(), node_f.tolist(), strict=True):
+        at += n0
         nodes.append(
-            RouteNode(par, tuple(pl[p][1 : d + 1]), tuple(range(f, f + c)), s, e, _frozen(rows_i))
+            RouteNode(
+                par, tuple(pl[p][1 : d + 1]), tuple(range(f, f + c)), s, e, uav_nodes[at : at + c]
+            )
         )
+        ends.append(e)
     uav, eps = _frozen(uav_nodes[rows]), _frozen(k_nodes[rows])
     cl = cut.tolist()
     routes = tuple(
