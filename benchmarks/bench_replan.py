@@ -50,18 +50,21 @@ def draw_ms_cpu(shape: tuple[int, ...]) -> float:
 
     Motion.paths draws (epochs, particles, 2) standard normals from the world's stream; the
     values fix every mission number, so no bit-identical speed-up can skip them. Timed as the
-    code draws them: through the compiled walk (numba's ziggurat, with the running sum) when
+    code draws them: through the compiled walk (numba's ziggurat, with the running sum and the
+    fold's test) when
     numba is on, else numpy's ``standard_normal``.
     """
     rng = np.random.default_rng(0)
     epochs, n, _ = shape
-    sd, pos = np.ones(epochs), np.zeros((n, 2))
+    # unit steps from the middle of a region wide enough that no position needs the fold,
+    # as for nearly every particle of a snapshot
+    sd, pos, hi = np.ones(epochs), np.full((n, 2), 1e6), np.full(2, 2e6)
     walk = jit.compiled_walk().walk if jit.AVAILABLE else None
     if walk is not None:
-        walk(rng, sd[:2], pos[:1])  # compiled or loaded from the cache before the clock
+        walk(rng, sd[:2], pos[:1], hi)  # compiled or loaded from the cache before the clock
     c0 = time.process_time()
     if walk is not None:
-        walk(rng, sd, pos)
+        walk(rng, sd, pos, hi)
     else:
         rng.standard_normal(shape)
     return 1e3 * (time.process_time() - c0)

@@ -6,10 +6,11 @@ adds the start positions. :func:`walk` does the same in one pass: numba's
 ``Generator.standard_normal`` is numpy's ziggurat on the same bit generator (the same doubles,
 and the stream left in the same state), drawn in the array's C order (epoch, particle,
 coordinate); each value is the same product n sd_e, the same running sum and the same final
-addition, so the prediction is the same bit for bit (tests/test_walk.py). It is 3-4x faster
-than numpy's fill: numpy calls the bit generator through a function pointer per double.
-:func:`walk_folded` also folds each position into R as ``belief._fold_into`` does, in the same
-pass (the running sums stay those of the free walk).
+addition, so the prediction is the same bit for bit (tests/test_walk.py). It is about twice as fast
+as numpy's fill, which calls the bit generator through a function pointer per double
+(``benchmarks/bench_replan.py``'s ``draw_ms_cpu``).
+It also folds each position into R as ``belief._fold_into`` does, in the same pass (the
+running sums stay those of the free walk).
 """
 
 from __future__ import annotations
@@ -20,24 +21,6 @@ import numba
 import numpy as np
 
 Array = np.ndarray
-
-
-@numba.njit(cache=True)
-def walk(rng: np.random.Generator, sd: Array, pos: Array) -> Array:
-    """(len(sd), n, 2) free positions pos + sum_{e' <= e} sd_e' n_e' (before the fold into R)."""
-    n = pos.shape[0]
-    out = np.empty((len(sd), n, 2))
-    acc = np.empty((n, 2))  # the cumulated increments (numpy's z[e] += z[e - 1])
-    for e in range(len(sd)):
-        s = sd[e]
-        for j in range(n):
-            for c in range(2):
-                v = rng.standard_normal() * s
-                if e > 0:
-                    v = v + acc[j, c]
-                acc[j, c] = v
-                out[e, j, c] = v + pos[j, c]
-    return out
 
 
 @numba.njit(cache=True)
@@ -55,12 +38,13 @@ def _fold(v: float, t: float) -> float:
 
 
 @numba.njit(cache=True)
-def walk_folded(rng: np.random.Generator, sd: Array, pos: Array, hi: Array) -> Array:
-    """:func:`walk`, each position then folded into [0, hi] (hi = (width, height)) as
-    ``belief._fold_into`` folds the whole array: the coordinates in (0, hi] as they are."""
+def walk(rng: np.random.Generator, sd: Array, pos: Array, hi: Array) -> Array:
+    """(len(sd), n, 2) positions pos + sum_{e' <= e} sd_e' n_e', each folded into [0, hi]
+    (hi = (width, height)) as ``belief._fold_into`` folds the whole array: the coordinates in
+    (0, hi] as they are."""
     n = pos.shape[0]
     out = np.empty((len(sd), n, 2))
-    acc = np.empty((n, 2))
+    acc = np.empty((n, 2))  # the cumulated increments (numpy's z[e] += z[e - 1])
     for e in range(len(sd)):
         s = sd[e]
         for j in range(n):

@@ -112,9 +112,7 @@ class Motion:
                 # the same doubles as below, folded too, in one compiled pass
                 # (searchopt._jit_walk), once a compiled planner has paid numba's start
                 hi = np.array([self.width, self.height], float)
-                out: Array = jit.compiled_walk().walk_folded(
-                    rng, sd, np.ascontiguousarray(pos, float), hi
-                )
+                out: Array = jit.compiled_walk().walk(rng, sd, np.ascontiguousarray(pos, float), hi)
                 return out
             # in place, same values bit for bit: standard_normal is normal(0, 1)'s stream
             # (0 + 1 x = x), and pos + cumsum is the sum the broadcast copy took (addition commutes)

@@ -57,20 +57,22 @@ def _same(a: object, b: object) -> bool:
 
 
 def test_compiled_walk_by_hand() -> None:
-    """Two epochs, one particle: pos + sd_0 n_0, then that + sd_1 n_1, with the normals of the
-    same seed drawn by numpy."""
+    """Two epochs, one particle well inside R (so the fold leaves it): pos + sd_0 n_0, then
+    that + sd_1 n_1, with the normals of the same seed drawn by numpy."""
     sd = np.array([0.5, 2.0])
-    pos = np.array([[1.0, -3.0]])
+    pos = np.array([[10.0, 20.0]])
+    hi = np.array([100.0, 100.0])
     n = np.random.default_rng(7).standard_normal((2, 1, 2))
-    got = jit.compiled_walk().walk(np.random.default_rng(7), sd, pos)
+    got = jit.compiled_walk().walk(np.random.default_rng(7), sd, pos, hi)
     want = np.empty((2, 1, 2))
     want[0] = pos + 0.5 * n[0]
     want[1] = pos + (2.0 * n[1] + 0.5 * n[0])
+    assert ((want > 0) & (want <= hi)).all()  # inside: no fold to account for
     assert np.array_equal(got, want)
 
 
 def test_compiled_fold_is_fold_into() -> None:
-    """walk_folded with sd = 0 folds the start positions: belief._fold's doubles, at 0, -0.0,
+    """The walk with sd = 0 folds the start positions: belief._fold's doubles, at 0, -0.0,
     the borders, their multiples and beyond, and at random far outside."""
     from searchopt.belief import _fold
 
@@ -78,7 +80,7 @@ def test_compiled_fold_is_fold_into() -> None:
     edge = [0.0, -0.0, 1e-300, -1e-300, 10.0, 8.0, 20.0, 16.0, -10.0, -8.0, 30.0, 24.0]
     vals = np.array(edge + list(np.random.default_rng(2).uniform(-100, 100, 4000)))
     pos = np.column_stack([vals, vals[::-1]])
-    got = jit.compiled_walk().walk_folded(np.random.default_rng(0), np.zeros(1), pos, hi)[0]
+    got = jit.compiled_walk().walk(np.random.default_rng(0), np.zeros(1), pos, hi)[0]
     want = _fold(pos, hi)
     assert got.tobytes() == want.tobytes()  # signs of zeros too
     assert ((got >= 0) & (got <= hi)).all() and (got == pos).any() and (got != pos).any()
