@@ -32,6 +32,16 @@ def _epoch_range(s: float, e: float, step: float) -> tuple[int, int]:
 
 
 @numba.njit(cache=True)
+def _n_forward(indptr: Array, indices: Array, v: int, prev: int) -> int:
+    """Neighbours of v other than prev (candidate_paths' no-U-turn step; 0 at a dead end)."""
+    fwd = 0
+    for t in range(indptr[v], indptr[v + 1]):
+        if indices[t] != prev:
+            fwd += 1
+    return fwd
+
+
+@numba.njit(cache=True)
 def along(pts: Array, dist: Array) -> Array:
     """``routes.along(pts, dist)``: the polyline's arc lengths as ``routes.polyline`` sums
     them (|d| = sqrt(dx^2 + dy^2), repeated points dropped, a running sum), then numba's
@@ -92,10 +102,7 @@ def tree(
         cnt = 0
         for p in range(len(paths)):
             v = paths[p, lev]
-            fwd = 0
-            for t in range(indptr[v], indptr[v + 1]):
-                if indices[t] != prevs[p]:
-                    fwd += 1
+            fwd = _n_forward(indptr, indices, v, prevs[p])
             cnt += fwd if fwd else indptr[v + 1] - indptr[v]
         nxt = np.empty((cnt, horizon + 1), np.int64)
         ned = np.empty((cnt, horizon), np.int64)
@@ -103,10 +110,7 @@ def tree(
         i = 0
         for p in range(len(paths)):
             v = paths[p, lev]
-            fwd = 0
-            for t in range(indptr[v], indptr[v + 1]):
-                if indices[t] != prevs[p]:
-                    fwd += 1
+            fwd = _n_forward(indptr, indices, v, prevs[p])
             for t in range(indptr[v], indptr[v + 1]):
                 if fwd == 0 or indices[t] != prevs[p]:
                     nxt[i, : lev + 1] = paths[p, : lev + 1]
