@@ -18,7 +18,7 @@ import pytest
 
 from searchopt.belief import GridSpec
 from searchopt.cli import main
-from searchopt.graph import Graph
+from searchopt.graph import Graph, hex_lattice
 from searchopt.library import tiny_problem
 from searchopt.plan import AgentPlan, Plan
 from searchopt.problem import AgentState, HorizonProblem, SensorModel
@@ -282,3 +282,16 @@ def lose_a_sigint() -> None:
     inside a weakref callback or a ``__del__`` (seen once in CI): only the handler's flag stays."""
     with contextlib.suppress(KeyboardInterrupt):
         signal.raise_signal(signal.SIGINT)
+
+
+def mass_inputs(
+    rng: np.random.Generator, n_parts: int, r_for: float
+) -> tuple[Graph, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Random inputs of pruning_mass / vertex_mass: a 30 x 20 km hex lattice for ``r_for``,
+    300 cells at random (about half with weight 0) and ``n_parts`` particles at random:
+    (graph, cell centres, cell weights, particles, particle weights)."""
+    g = hex_lattice(30.0, 20.0, r_for)
+    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
+    cw = rng.random(300) * (rng.random(300) < 0.5)
+    parts = np.column_stack([rng.uniform(0, 30, n_parts), rng.uniform(0, 20, n_parts)])
+    return g, cells, cw, parts, rng.random(n_parts)

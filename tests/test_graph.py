@@ -16,6 +16,8 @@ from hypothesis.extra.numpy import arrays
 from searchopt.graph import Graph, coverage_radius, hex_lattice, square_lattice
 from searchopt.pruning import dynamic_graph, pruning_mass, vertex_mass
 
+from .helpers import mass_inputs
+
 R_FOR = 3.0
 A = 2 * R_FOR / math.sqrt(3)  # hex edge length, 2 sqrt(3) = 3.4641 km
 W = H = 75.0  # paper region, Section 4
@@ -408,11 +410,7 @@ def _kept(g: Graph, mass: np.ndarray, threshold: float, keep: list[int], min_v: 
 def test_pruning_mass_prunes_as_vertex_mass(seed: int, n_parts: int, min_v: int) -> None:
     # thresholds at exactly some vertex's mass (a decision within rounding) and between masses
     rng = np.random.default_rng(seed)
-    g = hex_lattice(30.0, 20.0, R_FOR)
-    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
-    cw = rng.random(300) * (rng.random(300) < 0.5)
-    parts = np.column_stack([rng.uniform(0, 30, n_parts), rng.uniform(0, 20, n_parts)])
-    pw = rng.random(n_parts)
+    g, cells, cw, parts, pw = mass_inputs(rng, n_parts, R_FOR)
     ref = vertex_mass(g, np.concatenate([cells, parts]), np.concatenate([cw, pw]), R_FOR)
     keep = [int(rng.integers(len(ref)))]
     for t in [ref[rng.integers(len(ref))], float(np.median(ref)), 1e9, 1e-12]:

@@ -14,6 +14,8 @@ from searchopt import pruning as pruning
 from searchopt.graph import Graph, _n_components, hex_lattice, square_lattice
 from searchopt.pruning import _VertexBins, dynamic_graph, pruning_mass
 
+from .helpers import mass_inputs
+
 pytestmark = pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
 if jit.AVAILABLE:
     K = jit.compiled_graph()  # imports numba: jit.started()
@@ -139,11 +141,7 @@ def test_compiled_join_decides_or_hands_back() -> None:
 @given(st.integers(0, 2**31 - 1), st.integers(0, 400), st.sampled_from([0, 12, 60]))
 def test_compiled_pruning_mass_is_numpys(seed: int, n_parts: int, min_v: int) -> None:
     rng = np.random.default_rng(seed)
-    g = hex_lattice(30.0, 20.0, R_FOR)
-    cells = np.column_stack([rng.uniform(0, 30, 300), rng.uniform(0, 20, 300)])
-    cw = rng.random(300) * (rng.random(300) < 0.5)
-    parts = np.column_stack([rng.uniform(0, 30, n_parts), rng.uniform(0, 20, n_parts)])
-    pw = rng.random(n_parts)
+    g, cells, cw, parts, pw = mass_inputs(rng, n_parts, R_FOR)
     keep = [int(rng.integers(len(g.positions)))]
     for t in [0.5, 1e-12, 1e9]:
         with pytest.MonkeyPatch.context() as mp:

@@ -22,6 +22,20 @@ from searchopt.routes import (
 BASE = hex_lattice(30.0, 24.0, 3.0)
 
 
+def _random_agent(seed: int, two: bool) -> tuple[Graph, AgentState]:
+    """A pruned copy of BASE (dead ends, joins) and an agent near a random vertex with one or
+    (``two``) two committed waypoints and, half the time, a random previous vertex."""
+    rng = np.random.default_rng(seed)
+    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
+    act = np.flatnonzero(g.active)
+    v = int(rng.choice(act))
+    nb = g.neighbors(v)
+    committed = (v, int(nb[0])) if two and nb.size else (v,)
+    prev = int(rng.choice(act)) if rng.random() < 0.5 else None
+    pos = tuple(float(c) for c in g.positions[v] + rng.normal(0, 1.0, 2))
+    return g, AgentState(pos, committed, prev)
+
+
 def _plain_tree(graph: Graph, agent: AgentState, horizon: int, step: float):
     """The first implementation: numpy neighbour lists, numpy epochs and positions per node."""
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
@@ -75,15 +89,7 @@ def _plain_tree(graph: Graph, agent: AgentState, horizon: int, step: float):
 def test_route_tree_is_the_plain_construction(seed: int, horizon: int, step: float, two: bool):
     # bit for bit: every node's epochs, arc lengths and UAV positions, every route's arrays,
     # on pruned lattices (dead ends, joins) with one or two committed waypoints
-    rng = np.random.default_rng(seed)
-    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
-    act = np.flatnonzero(g.active)
-    v = int(rng.choice(act))
-    nb = g.neighbors(v)
-    committed = (v, int(nb[0])) if two and nb.size else (v,)
-    prev = int(rng.choice(act)) if rng.random() < 0.5 else None
-    pos = tuple(float(c) for c in g.positions[v] + rng.normal(0, 1.0, 2))
-    agent = AgentState(pos, committed, prev)
+    g, agent = _random_agent(seed, two)
     tree = route_tree(g, agent, horizon, step)
     paths, nodes, routes = _plain_tree(g, agent, horizon, step)
     assert candidate_paths(g, agent, horizon) == paths
@@ -131,15 +137,7 @@ def test_compiled_route_tree_is_pythons(seed: int, horizon: int, step: float, tw
     # searchopt._jit_routes below the root: the same tree bit for bit (dead ends, joins, one or
     # two committed waypoints, a step of exactly the hex edge: epochs at the vertices)
     jit.compiled_routes()  # imports numba
-    rng = np.random.default_rng(seed)
-    g = dynamic_graph(BASE, rng.random(len(BASE.positions)), 0.4, [], min_vertices=0)
-    act = np.flatnonzero(g.active)
-    v = int(rng.choice(act))
-    nb = g.neighbors(v)
-    committed = (v, int(nb[0])) if two and nb.size else (v,)
-    prev = int(rng.choice(act)) if rng.random() < 0.5 else None
-    pos = tuple(float(c) for c in g.positions[v] + rng.normal(0, 1.0, 2))
-    agent = AgentState(pos, committed, prev)
+    g, agent = _random_agent(seed, two)
     trees = []
     with pytest.MonkeyPatch.context() as mp:
         for on in (True, False):
