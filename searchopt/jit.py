@@ -20,8 +20,8 @@ def started() -> bool:
     """True once numba is on and imported in this process (by a compiled planner).
 
     Loops that are cheap in numpy too (the particle prediction: about 1 ms per replan) are
-    compiled only then: numba's own start, its import and first compile of anything (about
-    0.5 s), would cost a coupled one-hour mission (115 replans) more than they save.
+    compiled only then: numba's own start, its import and first compile of anything (most of
+    the 0.9 s above), would cost a coupled one-hour mission (115 replans) more than they save.
     """
     return AVAILABLE and "numba" in sys.modules
 
