@@ -1,18 +1,22 @@
 """Speed of the GBMPS heuristics on the paper scenario (issue: one replan, one mission).
 
     python benchmarks/bench_replan.py [--seeds 5] [--out benchmarks/results/replan.json]
-                                      [--note TEXT]
+                                      [--planners coupled decoupled] [--note TEXT]
 
 1. One replan of 4 agents: team HorizonProblems (all 4 agents planning) snapshotted along
    coupled runs of the paper scenario; each is timed, per planner, as
    graph regeneration + problem build + look table + planning, median over instants and
-   repeats. The split is reported so that it is clear what dominates; `draw_ms_cpu` is the
-   particle prediction's normal draw alone at the same size (as the code draws it: compiled
-   when numba is on), the part of the problem stage no bit-identical change can remove. Each
-   regeneration is timed without the G_k that dynamic_graph remembers from the last one (a
-   mission reuses it at about a third of its replans: that shows in 2., not here).
+   repeats (``--planners`` picks the planners; with ``coupled`` alone numba is never started, as
+   in a coupled-only process). The split is reported so that it is clear what dominates;
+   `draw_ms_cpu` is the particle prediction's normal draw alone at the same size (as the code
+   draws it: compiled once numba is started), the part of the problem stage no bit-identical
+   change can remove. Each regeneration is timed without the G_k that dynamic_graph remembers
+   from the last one (a mission reuses it at about a third of its replans: that shows in 2.,
+   not here).
 2. `simulate` of a one-hour mission, 4 agents, coupled, no stop at detection: wall time of
-   Simulator construction + run (after imports), median over seeds.
+   Simulator construction + run (after imports), median over seeds. It runs after 1., so it
+   gets the compiled loops when the decoupled rows have started numba
+   (``numba_started_at_end`` in the output says which).
 Wall time and the process's CPU time are both recorded (``*_cpu``): the code is single-threaded,
 so on a shared, loaded machine the CPU time is the steadier measure of the work itself. Fixed
 seeds; the machine and its load average are recorded in the output.
@@ -51,15 +55,15 @@ def draw_ms_cpu(shape: tuple[int, ...]) -> float:
     Motion.paths draws (epochs, particles, 2) standard normals from the world's stream; the
     values fix every mission number, so no bit-identical speed-up can skip them. Timed as the
     code draws them: through the compiled walk (numba's ziggurat, with the running sum and the
-    fold's test) when
-    numba is on, else numpy's ``standard_normal``.
+    fold's test) once a compiled planner has started numba (``jit.started()``), else numpy's
+    ``standard_normal``.
     """
     rng = np.random.default_rng(0)
     epochs, n, _ = shape
     # unit steps from the middle of a region wide enough that no position needs the fold,
     # as for nearly every particle of a snapshot
     sd, pos, hi = np.ones(epochs), np.full((n, 2), 1e6), np.full(2, 2e6)
-    walk = jit.compiled_walk().walk if jit.AVAILABLE else None
+    walk = jit.compiled_walk().walk if jit.started() else None
     if walk is not None:
         walk(rng, sd[:2], pos[:1], hi)  # compiled or loaded from the cache before the clock
     c0 = time.process_time()
@@ -70,9 +74,9 @@ def draw_ms_cpu(shape: tuple[int, ...]) -> float:
     return 1e3 * (time.process_time() - c0)
 
 
-def replan_times(seeds: int, every: int = 6) -> dict:
+def replan_times(seeds: int, planners: list[str], every: int = 6) -> dict:
     sc = load_scenario(SCENARIO)
-    rows: dict[str, list[dict[str, float]]] = {"coupled": [], "decoupled": []}
+    rows: dict[str, list[dict[str, float]]] = {name: [] for name in planners}
     for seed in range(seeds):
         sim = Simulator(sc, planner="coupled", agents=4, seed=seed)
         done, k = False, 0
@@ -139,6 +143,14 @@ def main() -> None:
     ap.add_argument(
         "--note", default="", help="what else ran on the machine (recorded with its load average)"
     )
+    ap.add_argument(
+        "--planners",
+        nargs="+",
+        choices=("coupled", "decoupled"),
+        default=["coupled", "decoupled"],
+        help="planners to time; `--planners coupled` keeps numba unstarted, as in a coupled-only "
+        "process (the compiled walk, G_k and route trees then stay on numpy)",
+    )
     a = ap.parse_args()
     res = {
         "machine": {
@@ -148,10 +160,12 @@ def main() -> None:
             "load_average_at_start": os.getloadavg(),
             "note": a.note,
         },
-        "replan_4_agents": replan_times(a.seeds),
+        "numba_started_at_end": None,
+        "replan_4_agents": replan_times(a.seeds, a.planners),
         "mission_1h_4_agents_coupled": mission_times(a.seeds),
     }
     res["machine"]["load_average_at_end"] = os.getloadavg()
+    res["numba_started_at_end"] = jit.started()
     Path(a.out).parent.mkdir(parents=True, exist_ok=True)
     Path(a.out).write_text(json.dumps(res, indent=1))
     print(json.dumps(res, indent=1))
