@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -75,6 +75,23 @@ class RouteTree:
     agent: AgentState
     horizon: int
     step: float
+    # (cut, epochs, uav, km) as the builders have them: see :attr:`rows`
+    flat: tuple[Array, Array, Array, Array] | None = field(default=None, repr=False)
+
+    @cached_property
+    def rows(self) -> tuple[Array, Array, Array, Array]:
+        """Every route's epochs and UAV positions, route after route (route r: rows
+        cut[r]:cut[r + 1]; the same values as its ``epochs`` and ``uav``), and each route's
+        length_km: (cut, epochs, uav, km), for loops over the routes without a Python call per
+        route."""
+        if self.flat is not None:
+            return self.flat
+        sizes = [len(r.epochs) for r in self.routes]
+        cut = np.cumsum([0, *sizes]).astype(np.int64)
+        epochs = np.concatenate([np.zeros(0, np.int64)] + [r.epochs for r in self.routes])
+        uav = np.concatenate([np.zeros((0, 2))] + [r.uav.reshape(-1, 2) for r in self.routes])
+        km = np.array([r.length_km for r in self.routes], float)
+        return cut, epochs.astype(np.int64), uav, km
 
     def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
         return (
@@ -214,7 +231,9 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
         Route(tuple(path), chain, eps[a:b], uav[a:b], info[chain[-1]][4])
         for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
     )
-    return RouteTree(nodes, routes, graph, agent, horizon, step)
+    km = np.array([r.length_km for r in routes], float)
+    by_route = (np.array(cut, np.int64), eps.astype(np.int64, copy=False), uav, km)
+    return RouteTree(nodes, routes, graph, agent, horizon, step, by_route)
 
 
 _ADJ_KM: weakref.WeakKeyDictionary[Graph, Array] = weakref.WeakKeyDictionary()
@@ -298,7 +317,8 @@ def _compiled_tree(
         Route(tuple(path), tuple(chain), eps[a:b], uav[a:b], ends[chain[-1]])
         for path, chain, a, b in zip(pl, chains.tolist(), cl[:-1], cl[1:], strict=True)
     )
-    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step)
+    km = np.array([r.length_km for r in routes], float)
+    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step, (cut, eps, uav, km))
 
 
 def _frozen(a: Array) -> Array:

@@ -27,10 +27,24 @@ Array = np.ndarray
 def for_rewards(pr: HorizonProblem, a: int, u: Array, own: bool = False) -> Array:
     """FOR(P) reward (17) of every route of agent a, conditioned on the mass u (``own``: of the
     new path's edges only, eq 18 as written): ``gbmps.for_scores``, compiled."""
-    seg = _cached(pr, "for-compiled", lambda: _segments(pr))
-    route_ptr, route_seg = _cached(pr, f"for-routes-{a}-{int(own)}", lambda: _routes(pr, a, own))
+    route_ptr, route_seg = for_routes(pr, a, own)
     out: Array = kernels.compiled().route_rewards(
-        route_ptr, route_seg, *seg[1:], np.ascontiguousarray(u, float), pr.sensor.p_detect
+        route_ptr, route_seg, *for_segments(pr), np.ascontiguousarray(u, float), pr.sensor.p_detect
+    )
+    return out
+
+
+def for_segments(pr: HorizonProblem) -> tuple[Array, Array, Array, Array]:
+    """The cells and particles inside FOR(P) of every flown segment (two CSRs, kept with the
+    problem): ``route_rewards``' element arguments."""
+    seg: tuple[Any, ...] = _cached(pr, "for-compiled", lambda: _segments(pr))
+    return seg[1], seg[2], seg[3], seg[4]
+
+
+def for_routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
+    """route -> its segments (CSR, kept with the problem; ``own``: from the second node)."""
+    out: tuple[Array, Array] = _cached(
+        pr, f"for-routes-{a}-{int(own)}", lambda: _routes(pr, a, own)
     )
     return out
 

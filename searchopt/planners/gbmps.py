@@ -32,8 +32,8 @@ from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
 from . import kernels
-from .forpath import for_rewards
-from .pathtasks import path_table
+from .forpath import for_rewards, for_routes, for_segments
+from .pathtasks import path_table, task_arguments
 from .schedule import assignment, assignment_applies, greedy_slots, improve, tree_greedy
 
 Array = np.ndarray
@@ -209,8 +209,10 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
     sc = scorer_named(scorer)
     full = sc.table(pr) if lt is None else lt
     u = pr.weights.copy()
-    agents = []
     fast = compiled_loops(sc)
+    if full is None and fast and isinstance(sc, ForScorer) and one_call_applies(pr):
+        return _plan_decoupled(pr, u)
+    agents = []
     for a in range(pr.n_agents):
         scores = sc.score(pr, a, u, full)
         r = _pick(pr, a, scores.rewards)
@@ -233,6 +235,50 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
         xy = table.cand_aim[ch].tolist() if table.n_cands else ch  # as Python floats
         aims = tuple(None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True))
         agents.append(AgentPlan(pr.routes(a)[r].path, aims))
+    return Plan(tuple(agents))
+
+
+def one_call_applies(pr: HorizonProblem) -> bool:
+    """True when :func:`_plan_decoupled` plans ``pr``: numba there, P_D constant, no slew limit
+    (``best_schedule``'s compiled case, tasks of the chosen path only)."""
+    return kernels.AVAILABLE and pr.sensor.constant_pd and pr.sensor.slew_km is None
+
+
+def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
+    """:func:`plan_gbmps` with :data:`DECOUPLED`, one compiled call per agent
+    (``_jit_plan.agent_step``: FOR(P) rewards, eq 18's choice, the chosen path's tasks, greedy
+    + ascent and update 12); the same plan as the calls one by one (tests/test_plan_kernel.py).
+    Where every task of the chosen path covers one element, the route is scheduled exactly as
+    there (the assignment of ``best_schedule``)."""
+    step = kernels.compiled_plan().agent_step
+    own = path_rate(pr)
+    seg = for_segments(pr)
+    fixed = task_arguments(pr)[:-1]
+    p, rate = pr.sensor.p_detect, pr.objective == "rate"
+    agents = []
+    for a in range(pr.n_agents):
+        tree = pr.trees[a]
+        cut, epochs, uav, km = tree.rows
+        km0 = tree.nodes[0].end_km if own else 0.0
+        route_ptr, route_seg = for_routes(pr, a, own)
+        r, one_each, _, aims, _, _, choice = step(
+            route_ptr, route_seg, *seg, u, p, rate, km, km0, pr.speed, cut, epochs, uav, *fixed
+        )
+        if one_each:  # as plan_gbmps: the path's table, then the exact assignment
+            table = path_table(pr, a, r)
+            choice = best_schedule(table, a, table.route_slots(a, r), u, None, True)
+            kernels.compiled().apply_all(
+                u, np.asarray(choice, np.int64), table.cov_ptr, table.cov_el, table.cand_miss
+            )
+            aims = table.cand_aim
+        ch = np.asarray(choice, np.int64).tolist()
+        xy = aims[ch].tolist() if len(aims) else ch  # as Python floats
+        agents.append(
+            AgentPlan(
+                tree.routes[r].path,
+                tuple(None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True)),
+            )
+        )
     return Plan(tuple(agents))
 
 

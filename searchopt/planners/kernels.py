@@ -49,3 +49,11 @@ def compiled_for() -> ModuleType:
     from . import _jit_for
 
     return _jit_for
+
+
+@cache  # a dict lookup, not an import statement, per call (a dozen per replan)
+def compiled_plan() -> ModuleType:
+    """One agent's decoupled step in one call (``agent_step``): :mod:`._jit_plan`."""
+    from . import _jit_plan
+
+    return _jit_plan

@@ -26,7 +26,7 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
     """The look table of route r of agent a alone (the other nodes get no slots)."""
     if not kernels.AVAILABLE:
         return build_looks(pr, {a: pr.routes(a)[r].nodes})
-    fixed = _cached(pr, "path-tasks", lambda: _per_problem(pr))
+    fixed = task_arguments(pr)
     tree = pr.nodes(a)
     route = pr.routes(a)[r]
     nodes = sorted(route.nodes)  # build_looks numbers slots in node order
@@ -74,6 +74,13 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
         pr.weights,
         tuple(node_slots),
     )
+
+
+def task_arguments(pr: HorizonProblem) -> tuple[Any, ...]:
+    """``path_tasks``' arguments that do not depend on the path (kept with the problem), and
+    last the slots of every node, none."""
+    out: tuple[Any, ...] = _cached(pr, "path-tasks", lambda: _per_problem(pr))
+    return out
 
 
 def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
