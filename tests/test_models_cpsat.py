@@ -13,6 +13,8 @@ from searchopt.looks import build_looks
 from searchopt.models import bruteforce, common, cpsat, jointmodel
 from searchopt.problem import HorizonProblem
 
+from .test_models_exact import SEEDS, close, tiny
+
 INST = Path(__file__).resolve().parents[1] / "models" / "instances"
 
 
@@ -63,3 +65,45 @@ def test_integer_rows_only_without_t() -> None:
     be.set_objective(md.c_reward)
     sc = be.S * md.c_reward
     assert be.err == pytest.approx(np.maximum(sc - np.rint(sc), 0.0).sum())
+
+
+@pytest.mark.parametrize(
+    ("name", "eager"),
+    [
+        ("paper-1a-h3-rate", True),  # 7 routes
+        ("small-2a-h2-rate", True),  # 4 x 4 = 16 route combinations
+        ("small-1a-h4-reward", True),  # 16 routes
+        ("paper-2a-h3-rate", False),  # 6 x 5 = 30
+        ("paper-4a-h3-rate", False),  # 6 x 5 x 6 x 3 = 540
+        ("small-2a-h2-slew-rate", False),  # 16, but slew rows
+        ("tiny-1a-h3-falloff-reward", False),  # 8, but varying P_D (OA rounds)
+    ],
+)
+def test_eager_rows_rule(name: str, eager: bool) -> None:
+    """All rows in CP-SAT's LP at once only for constant P_D, no slew and at most 16 route
+    combinations (route counts by hand in the comments)."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    md, be = _chain(pr, Budget(time_limit=30))
+    combos = math.prod(len(pr.routes(a)) for a in range(pr.n_agents))
+    assert (combos <= cpsat.EAGER_COMBOS) == (name not in ("paper-2a-h3-rate", "paper-4a-h3-rate"))
+    assert cpsat.eager_rows(md) is eager and be.eager is eager
+
+
+@pytest.mark.parametrize("seed", SEEDS[:10])
+def test_eager_and_lazy_rows_prove_brute_forces_optimum(seed: int) -> None:
+    """The row setting changes CP-SAT's LP, not the model: both prove brute force's optimum."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr).objective
+    budget = Budget(time_limit=30)
+    for eager in (True, False):
+        res, be = common.solve_exact(
+            pr,
+            budget,
+            "cpsat",
+            lambda md, start, eager=eager: cpsat.CpsatBackend(
+                md, budget, md.encode(start), eager=eager
+            ),
+        )
+        assert be.eager is eager
+        assert res.status == "optimal" and close(res.objective, best), (eager, res.objective, best)
+        assert res.bound is not None and res.bound >= best * (1 - 1e-6)

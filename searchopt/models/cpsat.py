@@ -33,6 +33,9 @@ from .jointmodel import ModelData, Row, T, U
 Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 ROUTE_PHASE = 0.2  # at most this share of the first master's time for the route-fixed phase
+# all rows in CP-SAT's LP from the start (not lazily) up to this many route combinations (the
+# product of the agents' route counts), constant P_D and no slew rows (:class:`CpsatBackend`)
+EAGER_COMBOS = 16
 
 
 def _option(p: Any, k: str, v: Any) -> None:
@@ -86,6 +89,9 @@ class CpsatBackend:
     found its own hint's routes' optimum in a tenth of its full solve; without slew the second
     CP-SAT start cost more than it saved on the small instances (exact-tried.md, "CP-SAT within
     3x, fifth session").
+
+    ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
+    (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
     """
 
     def __init__(
@@ -95,8 +101,10 @@ class CpsatBackend:
         hint: Array | None = None,
         first_looks: bool = False,
         route_phase: bool | None = None,
+        eager: bool | None = None,
     ) -> None:
         self.md, self.budget = md, budget
+        self.eager = eager_rows(md) if eager is None else eager
         # the route-fixed first phase (:meth:`_route_fixed`): by default under slew only
         self.route_phase = md.n_slew_rows > 0 if route_phase is None else route_phase
         self.m = cp_model.CpModel()
@@ -258,6 +266,7 @@ class CpsatBackend:
                 'subsolver_params { name: "lp_search" search_branching: LP_SEARCH } '
                 'subsolvers: "lp_search"'
             )
+        p.add_lp_constraints_lazily = not self.eager
         p.hint_conflict_limit = 1
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
@@ -290,6 +299,20 @@ class CpsatBackend:
         bound = self.unscale(sol.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
         return Master("interrupted" if interrupt.requested() else status, vals, bound)
+
+
+def eager_rows(md: ModelData) -> bool:
+    """Whether CP-SAT gets every row in its LP at once: constant P_D, no slew rows and at most
+    :data:`EAGER_COMBOS` route combinations. With rows added lazily the root LP is solved 30-40
+    times as its violated rows come in (50 at a time); on these short searches one LP with all
+    rows costs less (the one-agent instances' CP-SAT deterministic time about halves). Where
+    the search is long (paper-2a-h3-rate's 30 combinations, 10^4 branches; paper-4a-h3-rate)
+    every node LP pays for the full row set, under slew for its thousands of slew rows, and
+    with varying P_D for re-solving each OA round (benchmarks/results/exact-tried.md, "CP-SAT
+    within 3x, sixth session")."""
+    if md.n_slew_rows or np.any(md.kind == T):
+        return False
+    return int(np.prod(np.bincount(md.leaf_agent).astype(float))) <= EAGER_COMBOS
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
