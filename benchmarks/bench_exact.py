@@ -44,7 +44,8 @@ BACKENDS: dict[str, Any] = {
 # those that pruned their leaf), compact-first MIPs skipped (leafsolve.COMPACT_GIVE_UP), flow
 # MIPs that waited in the heap, nodes put back with their own bound, children pruned by their
 # parent's duals, leaves not pushed because their route-fixed problem is solved or waiting
-# (routebb.py)
+# (routebb.py), Lagrangian fixings and the leaves they pruned (flowlagr.py), node LPs stopped at
+# the incumbent as cutoff (routebb.py)
 COUNTS = (
     "nodes",
     "lps",
@@ -58,6 +59,7 @@ COUNTS = (
     "leaf_skipped",
     "lagrangians",
     "lagr_pruned",
+    "lp_cutoff",
 )
 
 

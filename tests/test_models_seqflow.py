@@ -246,3 +246,48 @@ def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
         assert b == pytest.approx(want, rel=1e-7, abs=1e-10)
         n_dead += int(np.sum(rb.cur[1] < md.ub)) - int(np.sum(hi < rb.fixed.zub))
     assert n_dead > 0
+
+
+def _cutoff_stops(seed: int) -> int:
+    """Node LPs of one tiny instance stopped at a cutoff (asserting each is valid)."""
+    md = build_model(tiny(seed))
+    rb = routebb.RouteBranching(md, Budget())
+    rb.set_objective(md.c_reward)
+    ref = highsutil.joint(md, False, Budget())
+    ref.HandleUserInterrupt = False  # run() here, not through searchopt.interrupt
+    ref.setOptionValue("threads", 0)  # (another test's plain Highs set up the scheduler)
+    ref.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), md.c_reward)
+    n_ag = md.problem.n_agents
+    la = md.leaf_agent
+    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.fixed.zub > 0))] for a in range(n_ag)]
+    fixes = [(-1,) * n_ag] + [(j,) + (-1,) * (n_ag - 1) for j in routes[0]]
+    fixes += [tuple(r) for r in itertools.product(*routes)]
+    idx = np.arange(md.z0, md.y0, dtype=np.int32)
+    stopped = 0
+    for k, fx in enumerate(fixes):
+        lo, hi = rb.fixed.zbounds(fx)
+        ref.clearSolver()
+        ref.changeColsBounds(len(idx), idx, lo, hi)
+        assert ref.run() == highspy.HighsStatus.kOk
+        if ref.getModelStatus() == highspy.HighsModelStatus.kInfeasible:
+            continue
+        want = ref.getInfo().objective_function_value
+        for shift in (-1e-3, 1e-3, 0.5) if k else (math.inf,):  # the root: no cutoff
+            cut = want + shift * max(1.0, abs(want))
+            rb._lp(fixes[-1 - k % 3], math.inf)  # the warm start: another node's optimum
+            b, v = rb._lp(fx, math.inf, cut)
+            if v is None:  # stopped: a valid bound below the cutoff
+                assert shift > 0
+                assert want - 1e-9 * max(1.0, abs(want)) <= b < cut
+                stopped += 1
+            else:
+                assert b == pytest.approx(want, rel=1e-7, abs=1e-10)
+    return stopped
+
+
+def test_node_lp_stopped_at_a_cutoff_bounds_it() -> None:
+    """routebb's node LP with a cutoff (the dual simplex stopped at ``objective_bound``) ends
+    either at the LP optimum of a second HiGHS object solved from scratch, or with a bound b
+    below the cutoff and at least that optimum; cutoffs above the optimum stop some LPs (the
+    tiny LPs take a few iterations: not every instance's)."""
+    assert sum(_cutoff_stops(seed) for seed in SLEW[:6]) > 0

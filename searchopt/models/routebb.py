@@ -72,10 +72,19 @@ class RouteBranching:
             "lagrangians": 0,
             "lagr_pruned": 0,
             "mip_fixed": 0,
+            "lp_cutoff": 0,
+            "lp_resumed": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
         self.flow = leaf_flow and applies(md)
+        # under the flow the node LP is min -c.v: HiGHS's dual simplex stops at its
+        # ``objective_bound`` (the incumbent, :meth:`_lp`) in a minimisation only (without the
+        # flow the sense stays: the other sense moves paper-4a-h3-rate's LP vertices, 32 -> 41
+        # nodes)
+        self.sign = -1.0 if self.flow else 1.0
+        if self.flow:
+            self.lp.changeObjectiveSense(highspy.ObjSense.kMinimize)
         self.fixed = RouteFixed(md, budget, self.flow, self.stats)
         self.c = np.zeros(md.n)
         self.events: list[Event] = []
@@ -90,7 +99,7 @@ class RouteBranching:
         self.c = np.asarray(c, float)
         if self.seq is not None:
             self.seq.set_objective(self.c)
-        self.lp.changeColsCost(self.md.n, np.arange(self.md.n, dtype=np.int32), self.c)
+        self.lp.changeColsCost(self.md.n, np.arange(self.md.n, dtype=np.int32), self.sign * self.c)
         self.fixed.set_objective(self.c)
 
     def add_rows(self, rows: list[Row]) -> None:
@@ -170,9 +179,16 @@ class RouteBranching:
                         closed = max(closed, kb)
                         self.stats["dual_pruned"] += 1
                         continue
-                b, v = self._lp(fix, deadline)
-                if self.flow and v is not None:
+                cut = inc + tol(inc) if self.flow and math.isfinite(inc) else math.inf
+                b, v = self._lp(fix, deadline, cut)
+                stopped = v is None and -math.inf < b < cut  # at the cutoff (:meth:`_lp`)
+                if self.flow and (v is not None or stopped):
                     self.last_y = y = self._duals()
+                if stopped:
+                    self.stats["nodes"] += 1
+                    self.stats["lp_cutoff"] += 1
+                    closed = max(closed, b)
+                    continue
             if v is None:
                 if b == math.inf:  # the LP hit the time limit: keep the parent's bound
                     heapq.heappush(heap, (nb, depth, count, fix))
@@ -290,8 +306,8 @@ class RouteBranching:
         return self.fixed.feasible(v)
 
     def _duals(self) -> Array:
-        """Row duals of the node LP last solved."""
-        return np.asarray(self.lp.getSolution().row_dual, float)
+        """Row duals of the node LP last solved, for max c.v (:attr:`sign`)."""
+        return self.sign * np.asarray(self.lp.getSolution().row_dual, float)
 
     def _dual_bounds(self, y: Array, kids: list[tuple[int, ...]]) -> Array:
         """Upper bounds of the node LPs of ``kids`` (route tuples) from row duals y of any LP of
@@ -341,8 +357,13 @@ class RouteBranching:
             cu[new] = 0.0
         return dead
 
-    def _lp(self, fix: tuple[int, ...], deadline: float) -> tuple[float, Array | None]:
-        """(bound, values) of the node LP; (-inf, None) infeasible; (inf, None) time limit."""
+    def _lp(
+        self, fix: tuple[int, ...], deadline: float, cutoff: float = math.inf
+    ) -> tuple[float, Array | None]:
+        """(bound, values) of the node LP; (-inf, None) infeasible; (inf, None) time limit;
+        (b, None) with b < ``cutoff`` (under the flow): the dual simplex stopped once its dual
+        objective proved the LP below the cutoff, b the weak-duality bound of its duals
+        (:meth:`_dual_bounds`, valid for any duals)."""
         md = self.md
         if self.flow:  # the columns the route bounds force to 0 fixed there as well
             cl, cu = self._bounds(fix)
@@ -357,12 +378,22 @@ class RouteBranching:
         # the first LP from scratch by primal simplex (dual simplex degenerates on the slew
         # rows: 27 s against 1.3 s), then dual simplex warm-started from the parent's basis
         self.lp.setOptionValue("simplex_strategy", 4 if self.stats["lps"] == 0 else 1)
+        if self.flow:
+            self.lp.setOptionValue("objective_bound", -cutoff if math.isfinite(cutoff) else INF)
         run(self.lp)
         self.stats["lps"] += 1
         st = self.lp.getModelStatus()
+        if st == highspy.HighsModelStatus.kObjectiveBound:
+            b = float(self._dual_bounds(self._duals(), [fix])[0])
+            if b < cutoff:
+                return b, None
+            self.stats["lp_resumed"] += 1  # (HiGHS's tolerances): on to the optimum
+            self.lp.setOptionValue("objective_bound", INF)
+            run(self.lp)
+            st = self.lp.getModelStatus()
         if st == highspy.HighsModelStatus.kOptimal:
             v = np.asarray(self.lp.getSolution().col_value, float)
-            return float(self.lp.getInfo().objective_function_value), v
+            return self.sign * float(self.lp.getInfo().objective_function_value), v
         if st == highspy.HighsModelStatus.kInfeasible:
             return -math.inf, None
         return math.inf, None
