@@ -9,7 +9,10 @@ arguments they were called with during those replans (min over 7 replays, CPU, p
 pruning_mass, the bin table's pairs, _surviving (G_k's join), route_tree, forpath._segments
 and forsets._segment_cells (its memo warm), and the particle prediction. It runs on checkouts
 from before the third pass too, so that old and new can be timed back to back.
-``--profile``: a cProfile (CPU clock) of 200 replans instead of the replays.
+``--profile``: a cProfile (CPU clock) of 200 replans instead of the replays. ``--plan``: the
+plan stage alone instead, on 20 snapshots per run (every third step), each planned 15 times
+afresh (its per-problem caches dropped): the mean over snapshots of the least CPU time, a
+measure that the machine's other jobs inflate less than medians.
 """
 
 from __future__ import annotations
@@ -62,10 +65,39 @@ def replan(sim: Simulator) -> tuple[float, float, float]:
     return c1 - c0, c2 - c1, c3 - c2
 
 
+def plan_min() -> None:
+    """Mean over snapshots of the least CPU time of the decoupled plan stage (15 repeats)."""
+    from searchopt.looks import _INDEX
+
+    sc = load_scenario(scenario_path("paper"))
+    best = []
+    for seed in range(2):
+        sim = Simulator(sc, planner="coupled", agents=4, seed=seed)
+        for k in range(30):
+            sim.step()
+            if k % 3:
+                continue
+            pr = snapshot(sim.world, fixed=False)
+            _ = pr.trees, pr.weights
+            plan_gbmps(pr, "decoupled", None)  # numba started, compiled loops loaded
+            t = np.inf
+            for _ in range(15):
+                _INDEX.pop(pr, None)  # the per-problem caches: every repeat does all the work
+                c0 = time.process_time()
+                plan_gbmps(pr, "decoupled", None)
+                t = min(t, time.process_time() - c0)
+            best.append(t)
+    print(f"plan stage (ms CPU, least of 15, mean over {len(best)}): {1e3 * np.mean(best):.3f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--plan", action="store_true")
     args = ap.parse_args()
+    if args.plan:
+        plan_min()
+        return
     sc = load_scenario(scenario_path("paper"))
     sims = [Simulator(sc, planner="coupled", agents=4, seed=s) for s in range(2)]
     for sim in sims:  # warm: numba started and compiled loops loaded

@@ -75,15 +75,15 @@ class RouteTree:
     agent: AgentState
     horizon: int
     step: float
-    # (cut, epochs, uav, km) as the builders have them: see :attr:`rows`
-    flat: tuple[Array, Array, Array, Array] | None = field(default=None, repr=False)
+    # (cut, epochs, uav, km, chains) as the builders have them: see :attr:`rows`
+    flat: tuple[Array, Array, Array, Array, Array] | None = field(default=None, repr=False)
 
     @cached_property
-    def rows(self) -> tuple[Array, Array, Array, Array]:
+    def rows(self) -> tuple[Array, Array, Array, Array, Array]:
         """Every route's epochs and UAV positions, route after route (route r: rows
-        cut[r]:cut[r + 1]; the same values as its ``epochs`` and ``uav``), and each route's
-        length_km: (cut, epochs, uav, km), for loops over the routes without a Python call per
-        route."""
+        cut[r]:cut[r + 1]; the same values as its ``epochs`` and ``uav``), each route's
+        length_km and its nodes (one row per route): (cut, epochs, uav, km, chains), for loops
+        over the routes without a Python call per route."""
         if self.flat is not None:
             return self.flat
         sizes = [len(r.epochs) for r in self.routes]
@@ -91,7 +91,8 @@ class RouteTree:
         epochs = np.concatenate([np.zeros(0, np.int64)] + [r.epochs for r in self.routes])
         uav = np.concatenate([np.zeros((0, 2))] + [r.uav.reshape(-1, 2) for r in self.routes])
         km = np.array([r.length_km for r in self.routes], float)
-        return cut, epochs.astype(np.int64), uav, km
+        chains = np.array([r.nodes for r in self.routes], np.int64).reshape(len(self.routes), -1)
+        return cut, epochs.astype(np.int64), uav, km, chains
 
     def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
         return (
@@ -232,7 +233,8 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
         for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
     )
     km = np.array([r.length_km for r in routes], float)
-    by_route = (np.array(cut, np.int64), eps.astype(np.int64, copy=False), uav, km)
+    chain_rows = np.array(chains, np.int64).reshape(len(routes), -1)
+    by_route = (np.array(cut, np.int64), eps.astype(np.int64, copy=False), uav, km, chain_rows)
     return RouteTree(nodes, routes, graph, agent, horizon, step, by_route)
 
 
@@ -318,7 +320,8 @@ def _compiled_tree(
         for path, chain, a, b in zip(pl, chains.tolist(), cl[:-1], cl[1:], strict=True)
     )
     km = np.array([r.length_km for r in routes], float)
-    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step, (cut, eps, uav, km))
+    by_route = (cut, eps, uav, km, chains)
+    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step, by_route)
 
 
 def _frozen(a: Array) -> Array:

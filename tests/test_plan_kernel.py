@@ -129,13 +129,14 @@ def test_tree_rows_are_the_routes_one_after_another(monkeypatch):
             np.concatenate([r.epochs for r in tree.routes]),
             np.concatenate([r.uav for r in tree.routes]),
             np.array([r.length_km for r in tree.routes]),
+            np.array([r.nodes for r in tree.routes]),  # every path has `horizon` edges
         )
         numpy_tree = numpy_trees[a]
         derived = replace(tree, flat=None).rows  # from the routes, as a tree without them
         for rows in (tree.rows, numpy_tree.rows, derived):
             for got, want in zip(rows, by_hand, strict=True):
                 np.testing.assert_array_equal(got, want)
-            assert rows[0].dtype == rows[1].dtype == np.int64
+            assert rows[0].dtype == rows[1].dtype == rows[4].dtype == np.int64
 
 
 def test_a_changed_dependency_resets_the_disk_cache():
@@ -158,3 +159,18 @@ def test_a_changed_dependency_resets_the_disk_cache():
     mod._drop_stale((k,))
     assert stamp.read_text() == good
     assert k._cache._cache_file._load_index() == {}  # numba's index, reset
+
+
+@pytest.mark.parametrize("own", [0, 1])
+def test_route_segments_are_forpaths(own):
+    from searchopt.planners import forpath
+
+    for pr in list(_random_problems())[:6]:
+        (node_ptr, node_seg, first), _ = forpath.for_nodes(pr)
+        for a in range(pr.n_agents):
+            nodes = node_ptr[first[a] : first[a + 1] + 1]
+            got = kernels.compiled_plan()._route_segments(nodes, node_seg, pr.trees[a].rows[4], own)
+            want = forpath._routes(pr, a, bool(own))
+            for x, y in zip(got, want, strict=True):
+                np.testing.assert_array_equal(x, y)
+            assert len(want[1]) >= len(pr.routes(a))  # every route flies some segment

@@ -1,7 +1,8 @@
 """One agent's decoupled GBMPS step in one compiled call (see :func:`.gbmps.plan_gbmps`).
 
 :func:`agent_step` runs, for one agent, what the decoupled planner otherwise calls kernel by
-kernel from Python: the FOR(P) reward of every route (``_jit.route_rewards``, eq 17), the
+kernel from Python: the FOR(P) reward of every route (``_jit.route_rewards`` on the segments of
+``forpath._routes``, eq 17), the
 choice of eq 18 (``gbmps._pick``: r / max(c / speed, 1e-9), numpy's argmax), the tasks of the
 chosen route (``_jit_tasks.path_tasks``), its schedule (``_jit.greedy`` then ``_jit.improve``,
 as ``gbmps.best_schedule``) and update (12) of the remaining mass (``_jit.apply_all``). The
@@ -41,9 +42,34 @@ def _argmax(x: Array) -> int:
 
 
 @numba.njit(cache=True)
+def _route_segments(
+    node_ptr: Array, node_seg: Array, chains: Array, own: int
+) -> tuple[Array, Array]:
+    """route -> the segments of its nodes chains[r, own:] (CSR), as ``forpath._routes``; node n's
+    segments are node_seg[node_ptr[n]:node_ptr[n + 1]]."""
+    n_r, depth = chains.shape
+    route_ptr = np.zeros(n_r + 1, np.int64)
+    for r in range(n_r):
+        size = 0
+        for j in range(own, depth):
+            size += node_ptr[chains[r, j] + 1] - node_ptr[chains[r, j]]
+        route_ptr[r + 1] = route_ptr[r] + size
+    route_seg = np.empty(route_ptr[n_r], np.int64)
+    at = 0
+    for r in range(n_r):
+        for j in range(own, depth):
+            for t in range(node_ptr[chains[r, j]], node_ptr[chains[r, j] + 1]):
+                route_seg[at] = node_seg[t]
+                at += 1
+    return route_ptr, route_seg
+
+
+@numba.njit(cache=True)
 def agent_step(
-    route_ptr: Array,
-    route_seg: Array,
+    node_ptr: Array,
+    node_seg: Array,
+    chains: Array,
+    own: int,
     cell_ptr: Array,
     cell_el: Array,
     part_ptr: Array,
@@ -68,7 +94,9 @@ def agent_step(
 ) -> tuple[int, bool, Array, Array, Array, Array, Array]:
     """Route, tasks and schedule of one agent on the mass u (updated in place by eq 12).
 
-    route_ptr, route_seg and the cell / particle CSRs: ``forpath.for_rewards``' arguments; rate:
+    node_ptr, node_seg: the segments of the agent's nodes, chains its routes' nodes (rows of
+    ``RouteTree.rows``), own: 1 for eq 18 as written (the committed stretch's segments left
+    out), else 0; the cell / particle CSRs: ``forpath.for_rewards``' arguments; rate:
     the objective is "rate", the route lengths km (minus km0: eq 18 as written) over speed
     the flight times; cut, epochs, uav: the routes' slots (``RouteTree.rows``); then
     ``path_tasks``' per-problem arguments (``pathtasks._per_problem``), p the constant P_D.
@@ -77,6 +105,7 @@ def agent_step(
     task covers one element, so the exact assignment applies (``schedule.assignment_applies``):
     then nothing is scheduled or updated here and the caller schedules the route (choice empty).
     """
+    route_ptr, route_seg = _route_segments(node_ptr, node_seg, chains, own)
     scores = route_rewards(route_ptr, route_seg, cell_ptr, cell_el, part_ptr, part_el, u, p)
     if rate:
         for i in range(len(scores)):

@@ -37,8 +37,16 @@ def for_rewards(pr: HorizonProblem, a: int, u: Array, own: bool = False) -> Arra
 def for_segments(pr: HorizonProblem) -> tuple[Array, Array, Array, Array]:
     """The cells and particles inside FOR(P) of every flown segment (two CSRs, kept with the
     problem): ``route_rewards``' element arguments."""
+    return for_nodes(pr)[1]
+
+
+def for_nodes(
+    pr: HorizonProblem,
+) -> tuple[tuple[Array, Array, list[int]], tuple[Array, Array, Array, Array]]:
+    """((node -> segments CSR over the global node ids, each agent's first global node id),
+    :func:`for_segments`), kept with the problem."""
     seg: tuple[Any, ...] = _cached(pr, "for-compiled", lambda: _segments(pr))
-    return seg[1], seg[2], seg[3], seg[4]
+    return seg[0], (seg[1], seg[2], seg[3], seg[4])
 
 
 def for_routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:

@@ -32,7 +32,7 @@ from ..plan import AgentPlan, Plan
 from ..problem import HorizonProblem
 from ..result import SolveResult
 from . import kernels
-from .forpath import for_rewards, for_routes, for_segments
+from .forpath import for_nodes, for_rewards
 from .pathtasks import path_table, task_arguments
 from .schedule import assignment, assignment_applies, greedy_slots, improve, tree_greedy
 
@@ -252,17 +252,31 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
     there (the assignment of ``best_schedule``)."""
     step = kernels.compiled_plan().agent_step
     own = path_rate(pr)
-    seg = for_segments(pr)
+    (node_ptr, node_seg, first), seg = for_nodes(pr)
     fixed = task_arguments(pr)[:-1]
     p, rate = pr.sensor.p_detect, pr.objective == "rate"
     agents = []
     for a in range(pr.n_agents):
         tree = pr.trees[a]
-        cut, epochs, uav, km = tree.rows
+        cut, epochs, uav, km, chains = tree.rows
         km0 = tree.nodes[0].end_km if own else 0.0
-        route_ptr, route_seg = for_routes(pr, a, own)
+        nodes = node_ptr[first[a] : first[a + 1] + 1]
         r, one_each, _, aims, _, _, choice = step(
-            route_ptr, route_seg, *seg, u, p, rate, km, km0, pr.speed, cut, epochs, uav, *fixed
+            nodes,
+            node_seg,
+            chains,
+            int(own),
+            *seg,
+            u,
+            p,
+            rate,
+            km,
+            km0,
+            pr.speed,
+            cut,
+            epochs,
+            uav,
+            *fixed,
         )
         if one_each:  # as plan_gbmps: the path's table, then the exact assignment
             table = path_table(pr, a, r)
