@@ -91,7 +91,8 @@ class RouteTree:
         epochs = np.concatenate([np.zeros(0, np.int64)] + [r.epochs for r in self.routes])
         uav = np.concatenate([np.zeros((0, 2))] + [r.uav.reshape(-1, 2) for r in self.routes])
         km = np.array([r.length_km for r in self.routes], float)
-        chains = np.array([r.nodes for r in self.routes], np.int64).reshape(len(self.routes), -1)
+        chains = np.array([r.nodes for r in self.routes], np.int64)
+        chains = chains.reshape(len(self.routes), self.horizon + 1)  # every path: horizon edges
         return cut, epochs.astype(np.int64), uav, km, chains
 
     def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
@@ -233,7 +234,7 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
         for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
     )
     km = np.array([r.length_km for r in routes], float)
-    chain_rows = np.array(chains, np.int64).reshape(len(routes), -1)
+    chain_rows = np.array(chains, np.int64).reshape(len(routes), horizon + 1)
     by_route = (np.array(cut, np.int64), eps.astype(np.int64, copy=False), uav, km, chain_rows)
     return RouteTree(nodes, routes, graph, agent, horizon, step, by_route)
 

@@ -240,8 +240,9 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
 
 def one_call_applies(pr: HorizonProblem) -> bool:
     """True when :func:`_plan_decoupled` plans ``pr``: numba there, P_D constant, no slew limit
-    (``best_schedule``'s compiled case, tasks of the chosen path only)."""
-    return kernels.AVAILABLE and pr.sensor.constant_pd and pr.sensor.slew_km is None
+    (``best_schedule``'s compiled case, tasks of the chosen path only), every agent a route."""
+    fit = kernels.AVAILABLE and pr.sensor.constant_pd and pr.sensor.slew_km is None
+    return fit and all(t.routes for t in pr.trees)  # (else _pick's argmax of nothing)
 
 
 def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
