@@ -76,3 +76,27 @@ def _seg_dist(x, p, q):
     v = q - p
     t = 0.0 if not v.any() else min(max(float((x - p) @ v / (v @ v)), 0.0), 1.0)
     return float(np.hypot(*(x - p - t * v)))
+
+
+@pytest.mark.parametrize("meet", [False, True])
+def test_route_rewards_read_both_spans(meet):
+    # random segments of ascending cells and particles; with ``meet`` the "particle" ids run
+    # below the cells' (the one-span case): each route's reward is p * u[mark].sum() by hand
+    rng = np.random.default_rng(int(meet))
+    n_cells, n_el, p = 40, 100, 0.7
+    cells = [np.unique(rng.integers(0, n_cells, rng.integers(0, 6))) for _ in range(8)]
+    lo = 0 if meet else n_cells
+    parts = [np.unique(rng.integers(lo, n_el, rng.integers(0, 9))) for _ in range(8)]
+    routes = [rng.choice(8, rng.integers(1, 4), replace=False) for _ in range(12)]
+
+    def csr(rows):
+        return np.cumsum([0] + [len(x) for x in rows]), np.concatenate(rows).astype(np.int64)
+
+    u = rng.random(n_el)
+    got = kernels.compiled().route_rewards(*csr(routes), *csr(cells), *csr(parts), u, p)
+    for r, segs in enumerate(routes):
+        mark = np.zeros(n_el, bool)
+        for s in segs:
+            mark[cells[s]] = mark[parts[s]] = True
+        assert got[r] == p * float(u[mark].sum())  # the same doubles
+    assert (got > 0).sum() > 6

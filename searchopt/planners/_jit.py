@@ -183,26 +183,35 @@ def route_rewards(
 ) -> Array:
     """FOR(P) reward (17) of each route: p * sum of u over the distinct elements of its
     segments (route r: route_seg[route_ptr[r]:route_ptr[r + 1]]), summed ascending as
-    ``u[mark].sum()``."""
+    ``u[mark].sum()``. Each segment's cells and particles are ascending, cells below particles:
+    the marks are read over the span of the cells, then over that of the particles (not the
+    cell ids between the last cell and the first particle)."""
     n_r = len(route_ptr) - 1
     out = np.empty(n_r)
     mark = np.zeros(len(u), np.bool_)
     el = np.empty(len(u), np.int64)
     for r in range(n_r):
-        lo_el, hi_el = len(u), 0
+        lo_c, hi_c, lo_p, hi_p = len(u), 0, len(u), 0
         for t in range(route_ptr[r], route_ptr[r + 1]):
             s = route_seg[t]
-            for i in range(cell_ptr[s], cell_ptr[s + 1]):
+            a, b = cell_ptr[s], cell_ptr[s + 1]
+            if b > a:
+                lo_c, hi_c = min(lo_c, cell_el[a]), max(hi_c, cell_el[b - 1] + 1)
+            for i in range(a, b):
                 mark[cell_el[i]] = True
-                lo_el, hi_el = min(lo_el, cell_el[i]), max(hi_el, cell_el[i] + 1)
-            for i in range(part_ptr[s], part_ptr[s + 1]):
+            a, b = part_ptr[s], part_ptr[s + 1]
+            if b > a:
+                lo_p, hi_p = min(lo_p, part_el[a]), max(hi_p, part_el[b - 1] + 1)
+            for i in range(a, b):
                 mark[part_el[i]] = True
-                lo_el, hi_el = min(lo_el, part_el[i]), max(hi_el, part_el[i] + 1)
+        if lo_p < hi_c:  # the spans meet: read them as one
+            lo_c, hi_c, lo_p = min(lo_c, lo_p), max(hi_c, hi_p), hi_p
         n = 0
-        for e in range(lo_el, hi_el):
-            if mark[e]:
-                el[n] = e
-                n += 1
-                mark[e] = False
+        for lo, hi in ((lo_c, hi_c), (lo_p, hi_p)):
+            for e in range(lo, hi):
+                if mark[e]:
+                    el[n] = e
+                    n += 1
+                    mark[e] = False
         out[r] = p * _pairwise(u, el, 0, n)
     return out
