@@ -20,7 +20,7 @@ import time
 from typing import Any
 
 import numpy as np
-from ortools.sat.python import cp_model
+from ortools.sat.python import cp_model, cp_model_helper
 
 from .. import interrupt
 from ..budget import Budget
@@ -77,10 +77,11 @@ class CpsatBackend:
 
     The model is written straight into the proto, not through CpModel's expression API (which
     cost 2-3x the MILP's whole solve on the small instances; benchmarks/results/exact-tried.md):
-    the variables and the decision strategy as compact proto text in one parse, the rows into
-    the repeated fields. Variable j of :class:`~searchopt.models.jointmodel.ModelData` is proto
-    variable j; with ``first_looks`` the J10 rows' f variables follow (:mod:`.cpsat_cuts`,
-    opt-in: slower in CP-SAT although its LP is tighter).
+    the variables copied from one proto per distinct domain, the decision strategy as compact
+    proto text, the rows into the repeated fields. Variable j of
+    :class:`~searchopt.models.jointmodel.ModelData` is proto variable j; with ``first_looks``
+    the J10 rows' f variables follow (:mod:`.cpsat_cuts`, opt-in: slower in CP-SAT although its
+    LP is tighter).
 
     ``route_phase`` (default: under slew, ``md.n_slew_rows > 0``): the first solve is the master
     with the hint's routes fixed, a "partial" master whose best plan the loop takes as its
@@ -116,10 +117,14 @@ class CpsatBackend:
         self.is_t = self.kind == T
         ub = np.where(md.kind == T, np.ceil(self.S * md.ub), md.ub).astype(np.int64)
         ub = np.concatenate([ub, np.ones(self.fl.n_f, np.int64)])
-        # compact text (no blanks): CP-SAT's text parser takes half the time on it
-        text = [f"variables{{domain:[0,{u}]}}" for u in ub.tolist()]
-        text.append(self._strategy(hint))
-        self.m.model_proto.merge_text_format("".join(text))
+        # the variables copied from one IntegerVariableProto per distinct domain (in C++: a
+        # third of the time of parsing their text), the strategy as compact text
+        dom: dict[int, Any] = {}
+        for u in np.unique(ub).tolist():
+            dom[u] = cp_model_helper.IntegerVariableProto()
+            dom[u].domain.extend((0, u))
+        self.m.model_proto.variables.extend([dom[u] for u in ub.tolist()])
+        self.m.model_proto.merge_text_format(self._strategy(hint))
         self.add_rows(md.rows + self.fl.rows)
         self.err = 0.0
         self.events: list[Event] = []
@@ -259,6 +264,9 @@ class CpsatBackend:
         p.cp_model_probing_level = 0
         if p.num_workers == 1:
             p.search_branching = cp_model.LP_SEARCH
+            # without presolve its one worker never uses the symmetries CP-SAT detects (same
+            # deterministic time on the 13 library instances that close): 1-5 ms saved
+            p.symmetry_level = 0
         elif "subsolvers" not in self.budget.options:
             # CP-SAT's portfolio workers lost to the one LP-branching worker (exact-tried.md):
             # that worker first, the other workers CP-SAT's LNS (which improve its incumbent)
