@@ -23,6 +23,16 @@ from searchopt.models.seqflow import LeafFlow
 from .test_models_exact import tiny
 from .test_models_seqbound import SLEW, leaf_optima
 
+KEYS = (
+    "mips",
+    "flow_lps",
+    "flow_pruned",
+    "lagrangians",
+    "lagr_pruned",
+    "mip_fixed",
+    "mip_guess_failed",
+)
+
 
 def _lp(lf: LeafFlow, c: np.ndarray, ub: np.ndarray | None = None) -> tuple[float, np.ndarray]:
     """(value incl. the route constant, row duals) of the flow LP (HiGHS, interior point)."""
@@ -126,8 +136,7 @@ def test_fixed_flow_mips_reach_every_leaf_optimum_above_the_incumbent() -> None:
     incumbent below each leaf's optimum, then its flow MIP with one just below it (more arcs
     fixed at the LP's own duals): the MIP still finds the enumerated leaf optimum and its
     bound is at least it, on 6 tiny slew instances; some MIP fixes arcs."""
-    keys = ("mips", "flow_lps", "flow_pruned", "lagrangians", "lagr_pruned", "mip_fixed")
-    stats = dict.fromkeys(keys, 0)
+    stats = dict.fromkeys(KEYS, 0)
     for seed in SLEW[:6]:
         md, c, leaves = _leaves(seed)
         rf = leafsolve.RouteFixed(md, Budget(), True, stats)
@@ -147,3 +156,34 @@ def test_fixed_flow_mips_reach_every_leaf_optimum_above_the_incumbent() -> None:
             assert bnd >= opt - tol
     assert stats["lagrangians"] > 0
     assert stats["mip_fixed"] > 0
+
+
+@pytest.mark.parametrize("guess", [(leafsolve.GUESS, leafsolve.GUESS_GROWTH), (1e-7, 10.0)])
+def test_flow_mips_fixed_against_a_guess_solve_every_leaf(
+    monkeypatch: pytest.MonkeyPatch, guess: tuple[float, float]
+) -> None:
+    """RouteFixed.flow_mip after an unfixed flow LP, its arcs fixed at the LP's own duals
+    against the guess max(inc, LP - delta): with no incumbent and with one 5 % below the
+    leaf's optimum, every leaf of 6 tiny slew instances ends at its enumerated optimum with
+    a bound within the tolerance of it; with a tiny first delta (growing 10x) the guess is
+    above the optimum at first on some leaves, and the retries still reach it."""
+    monkeypatch.setattr(leafsolve, "GUESS", guess[0])
+    monkeypatch.setattr(leafsolve, "GUESS_GROWTH", guess[1])
+    stats = dict.fromkeys(KEYS, 0)
+    for seed in SLEW[:6]:
+        md, c, leaves = _leaves(seed)
+        rf = leafsolve.RouteFixed(md, Budget(), True, stats)
+        rf.set_objective(c)
+        for combo, opt in leaves.items():
+            tol = 1e-6 * max(1.0, abs(opt))
+            for inc in (-math.inf, opt - 0.05 * abs(opt) - 1e-6):
+                b, pend = rf.flow_lp(combo, math.inf, -math.inf, 1e-6, 1e-12)
+                assert b >= opt - tol
+                if pend is None:
+                    continue
+                val, bnd, vals = rf.flow_mip(pend, math.inf, 1e-9, 1e-14, inc)
+                assert vals is not None and val == pytest.approx(opt, rel=1e-6, abs=1e-10)
+                assert rf.c @ vals == pytest.approx(val, rel=1e-12, abs=1e-15)
+                assert opt - tol <= bnd <= opt + tol
+    assert stats["mip_fixed"] > 0
+    assert stats["mip_guess_failed"] > 0 or guess[0] > 1e-6

@@ -35,6 +35,10 @@ COMPACT_GIVE_UP = 2
 # the first flow MIP of a solve runs at once rather than waiting behind its flow LP's bound: the
 # Lagrangian fixing of the later leaves needs its incumbent (exact-tried.md, eighth session)
 FIRST_FLOW_MIP_AT_ONCE = True
+# the flow MIP's arcs are fixed against a guess this far below its LP, as a share of the LP's
+# value less the route constant (:meth:`RouteFixed.flow_mip`), growing this much when no plan
+# reaches the guess (paper-4a-h3-slew-rate: the leaf LP-MIP gaps are 3e-4 of that value)
+GUESS, GUESS_GROWTH = 5e-4, 4.0
 
 
 @dataclass
@@ -48,7 +52,7 @@ class Pending:
     bound: float
     scale: float  # the costs HiGHS holds are c / scale
     floor: float = -math.inf  # the incumbent its arcs were fixed against (flowlagr.py)
-    duals: Array | None = None  # if it was fixed: its LP's coupling duals (>= 0, row order)
+    duals: Array | None = None  # its LP's coupling duals (>= 0, row order)
     ub: Array | None = None  # its columns' upper bounds (0: fixed)
 
 
@@ -242,8 +246,7 @@ class RouteFixed:
             self.stats["flow_pruned"] += 1
             return b, None
         y = np.maximum(np.asarray(h.getSolution().row_dual)[lf.kinds != FLOW] * scale, 0.0)
-        fixed = floor > -math.inf
-        return b, Pending(combo, lf, h, const, b, scale, floor, y if fixed else None, ub)
+        return b, Pending(combo, lf, h, const, b, scale, floor, y, ub)
 
     def flow_mip(
         self,
@@ -255,26 +258,22 @@ class RouteFixed:
     ) -> tuple[float, float, Array | None]:
         """(value, bound, values) of the flow MIP of a leaf whose flow LP is solved (its root
         LP by interior point too); the bound is at most the LP's, and at least the incumbent
-        its arcs were fixed against. If its LP ran with arcs fixed, more are fixed first
-        against the incumbent ``inc`` at that LP's own duals (:meth:`FlowLagrangian.fix`, no
-        steps; not after an unfixed LP: on the first slew leaf, against the coupled plan, the
-        MIP went from 2.7 to 6-8 s with 1-2 % of its arcs fixed, exact-tried.md, eighth
-        session)."""
+        its arcs were fixed against.
+
+        Arcs are fixed first at that LP's own coupling duals (:meth:`FlowLagrangian.fix`, no
+        steps) against a *guess* g = max(inc, LP - delta), delta = :data:`GUESS` times the
+        LP's value less the route constant: every plan through a fixed arc is worth at most
+        g, so the leaf's optimum is at most max(g, the MIP's bound on the arcs left); if the
+        MIP finds a plan of at least g (within the tolerance), that is the leaf solved.
+        Otherwise delta grows by :data:`GUESS_GROWTH` and the MIP runs again on the arcs of
+        the new guess (the plan found is the incumbent), until g is the incumbent itself.
+        (Against the incumbent alone, the first slew leaf's incumbent is the coupled plan's
+        master value 0: 1-2 % of its arcs fixed, its MIP 2.7 -> 6-8 s, eighth session; with
+        the guess 2/3 of them, 2.9 -> 0.8 s, exact-tried.md, ninth session.)"""
         h, lf = pend.highs, pend.flow
         self.flow_mip_run = True
         if time.perf_counter() >= deadline or interrupt.requested():
             return -math.inf, pend.bound, None
-        if math.isfinite(inc) and pend.duals is not None and pend.ub is not None:
-            fl = FlowLagrangian(lf)
-            fl.dead = pend.ub[fl.var] == 0.0
-            cost, const = lf.cost(self.c)
-            _, dead = fl.fix(cost, const, pend.duals, inc, rounds=1, steps=0)
-            new = np.flatnonzero(dead & (pend.ub > 0)).astype(np.int32)
-            if len(new):
-                h.changeColsBounds(len(new), new, np.zeros(len(new)), np.zeros(len(new)))
-                pend.ub[new] = 0.0
-                pend.floor = max(pend.floor, inc)
-            self.stats["mip_fixed"] += len(new)
         h.setOptionValue("solver", "choose")
         h.setOptionValue("mip_lp_solver", "ipm")
         for name, val in self.budget.options.items():
@@ -283,17 +282,42 @@ class RouteFixed:
         h.changeColsIntegrality(lf.n, np.arange(lf.n, dtype=np.int32), integral)
         h.setOptionValue("mip_rel_gap", rel_gap)
         h.setOptionValue("mip_abs_gap", abs_gap / pend.scale)
-        limit(h, deadline, mip=True)
-        run(h)
-        self.stats["mips"] += 1
-        info = h.getInfo()
-        vals = None
-        if info.primal_solution_status == 2:  # feasible point
-            vals = lf.values(np.asarray(h.getSolution().col_value, float)[: lf.nx])
-            if not self.feasible(vals):
-                vals = None
-        val = float(self.c @ vals) if vals is not None else -math.inf
-        bnd = float(info.mip_dual_bound) * pend.scale + pend.const
-        if not math.isfinite(bnd):
-            bnd = math.inf
-        return val, max(min(bnd, pend.bound), pend.floor), vals
+        base = pend.ub.copy() if pend.ub is not None else np.ones(lf.n)
+        fl, cost, y = None, np.zeros(0), pend.duals
+        if y is not None:
+            fl = FlowLagrangian(lf)
+            cost, _ = lf.cost(self.c)
+        delta = GUESS * max(pend.bound - pend.const, 0.0)
+        best, best_vals = -math.inf, None
+        while True:
+            top = max(inc, best)
+            g = max(top, pend.bound - delta) if fl is not None else top
+            ub = base
+            if fl is not None and y is not None and math.isfinite(g):
+                fl.dead = base[fl.var] == 0.0
+                _, dead = fl.fix(cost, pend.const, y, g, rounds=1, steps=0)
+                ub = np.where(dead, 0.0, base)
+            idx = np.arange(lf.n, dtype=np.int32)
+            h.changeColsBounds(lf.n, idx, np.zeros(lf.n), ub)
+            self.stats["mip_fixed"] += int(np.sum(ub < base))
+            limit(h, deadline, mip=True)
+            run(h)
+            self.stats["mips"] += 1
+            info = h.getInfo()
+            vals = None
+            if info.primal_solution_status == 2:  # feasible point
+                vals = lf.values(np.asarray(h.getSolution().col_value, float)[: lf.nx])
+                if not self.feasible(vals):
+                    vals = None
+            val = float(self.c @ vals) if vals is not None else -math.inf
+            if val > best:
+                best, best_vals = val, vals
+            bnd = float(info.mip_dual_bound) * pend.scale + pend.const
+            if not math.isfinite(bnd):
+                bnd = math.inf
+            floor = max(pend.floor, g) if math.isfinite(g) else pend.floor
+            done = g <= max(inc, best) + gap_tolerance(g, rel_gap, abs_gap)
+            if done or time.perf_counter() >= deadline or interrupt.requested():
+                return best, max(min(bnd, pend.bound), floor), best_vals
+            self.stats["mip_guess_failed"] += 1
+            delta *= GUESS_GROWTH

@@ -72,6 +72,7 @@ class RouteBranching:
             "lagrangians": 0,
             "lagr_pruned": 0,
             "mip_fixed": 0,
+            "mip_guess_failed": 0,
             "lp_cutoff": 0,
             "lp_resumed": 0,
         }
