@@ -16,7 +16,7 @@ import pytest
 
 from searchopt.config import load_scenario
 from searchopt.planners import kernels
-from searchopt.planners.pathtasks import cloud_centres
+from searchopt.planners.pathtasks import centres_and_boxes, cloud_centres
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator
 from searchopt.world import snapshot
@@ -90,3 +90,20 @@ def test_cloud_centres_on_paper_snapshots():
             n += pr.cloud_centres.shape[1]
         sim.step()
     assert n > 0
+
+
+@pytest.mark.skipif(not kernels.AVAILABLE, reason="numba is not installed")
+@pytest.mark.parametrize("pr", list(_problems())[:12])
+def test_particle_boxes_are_the_least_and_greatest_positions(pr):
+    # by hand: each particle's coordinates over the epochs, one by one
+    want = np.empty((2, len(pr.part_w), 2))
+    for p in range(len(pr.part_w)):
+        for k in range(2):
+            xs = [float(pr.part_pos[e, p, k]) for e in range(pr.n_epochs)]
+            want[0, p, k], want[1, p, k] = min(xs), max(xs)
+    for q in (pr, replace(pr, part_track=pr.part_track.copy())):  # compiled, then property
+        if q is not pr:
+            _ = q.cloud_centres  # computed: the boxes come from numpy's min and max
+        cc, box = centres_and_boxes(q)
+        np.testing.assert_array_equal(box, want)
+        np.testing.assert_array_equal(cc, ref_cloud_centres(q))

@@ -91,6 +91,7 @@ def agent_step(
     pos: Array,
     live: Array,
     w: Array,
+    box: Array,
 ) -> tuple[int, bool, Array, Array, Array, Array, Array]:
     """Route, tasks and schedule of one agent on the mass u (updated in place by eq 12).
 
@@ -116,7 +117,7 @@ def agent_step(
     r = _argmax(scores)
     a0, a1 = cut[r], cut[r + 1]
     slot_ptr, aims, _, cov_ptr, cov_el = path_tasks(
-        uav[a0:a1], epochs[a0:a1], grid, radii, disc_ptr, disc, cc, pos, live, w
+        uav[a0:a1], epochs[a0:a1], grid, radii, disc_ptr, disc, cc, pos, live, w, box
     )
     n_c = len(aims)
     one_each = n_c > 0

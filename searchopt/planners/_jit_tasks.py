@@ -7,11 +7,13 @@ order, so the candidates, their order and their coverage are the same:
   offsets summed x then y, ``d2 <= (r + TOL)^2``, rows then columns);
 * cloud centres in the FOR: ``SensorModel.in_for``;
 * particles in a FOV: ``(p - q)_x^2 + (p - q)_y^2 <= (r + TOL)^2`` at the slot's epoch, live
-  particles only (the bin indices of looks.py only choose which pairs get that test; here a
-  local grid of buckets of side r_fov around the UAV does).
+  particles only (the bin indices of looks.py only choose which pairs get that test; here the
+  particles near the UAV and, among them, the cell centres about each one do; which particles
+  are near is narrowed first by each particle's box over all epochs, a wider net still).
 
 :func:`cloud_sums` gives the decoupled planner the sums of ``HorizonProblem.cloud_centres``
-(einsum's running sum over a track's particles, in particle order).
+(einsum's running sum over a track's particles, in particle order) and, from the same reads,
+the particles' boxes.
 """
 
 from __future__ import annotations
@@ -76,6 +78,37 @@ def _disc_cells(
     return n
 
 
+CHUNK = 4  # slots per run whose box narrows the route's particles again
+
+
+@_compiled
+def _meeting(
+    box: Array, ids: Array, n: int, uav: Array, s0: int, s1: int, reach: float, out: Array
+) -> int:
+    """The ids[0:n] (ascending) whose particles' boxes come within reach (+ 1e-6) of the box of
+    the UAV positions s0..s1-1, into out (ascending); returns their count. Every particle
+    within ``reach`` of one of those positions at some epoch is among them: its position then
+    lies in its box and in the positions' box grown by reach."""
+    x0, y0 = uav[s0, 0], uav[s0, 1]
+    x1, y1 = x0, y0
+    for s in range(s0 + 1, s1):
+        x0, x1 = min(x0, uav[s, 0]), max(x1, uav[s, 0])
+        y0, y1 = min(y0, uav[s, 1]), max(y1, uav[s, 1])
+    wide = reach + 1e-6
+    x0, y0, x1, y1 = x0 - wide, y0 - wide, x1 + wide, y1 + wide
+    m = 0
+    for i in range(n):  # without a branch, as the scan of path_tasks
+        j = ids[i]
+        out[m] = j
+        m += (
+            (box[1, j, 0] >= x0)
+            & (box[0, j, 0] <= x1)
+            & (box[1, j, 1] >= y0)
+            & (box[0, j, 1] <= y1)
+        )
+    return m
+
+
 @_compiled
 def path_tasks(
     uav: Array,
@@ -88,13 +121,15 @@ def path_tasks(
     pos: Array,
     live: Array,
     w: Array,
+    box: Array,
 ) -> tuple[Array, Array, Array, Array, Array]:
     """Candidates and coverage of the slots (uav, epoch) of one route (build_looks, 2.4).
 
     grid = (nx, ny, dx, dy); radii = (r_for + TOL, (r_for + TOL)^2, r_fov + TOL,
     (r_fov + TOL)^2) as looks.py computes them; disc_ptr, disc: the cells within r_fov of each
     cell centre; cc: cloud centres (epoch, track, 2); pos: particle positions (epoch, particle,
-    2); live: the particles of positive weight, ascending; w: element weights.
+    2); live: the particles of positive weight, ascending; w: element weights; box: the least
+    (box[0]) and greatest (box[1]) position of each particle over the epochs.
     Returns (slot_ptr, aims, cand_cell (-1: a cloud centre), cov_ptr, cov_el); a task covering
     no weight is dropped.
 
@@ -125,15 +160,22 @@ def path_tasks(
     by_aim = np.empty(1024, np.int64)
     found = np.empty(len(live) + 1, np.int64)
     n_c, n_el = 0, 0
+    # the live particles whose boxes meet the route's reach, then those of each run of slots
+    cand = np.empty(len(live) + 1, np.int64)
+    run = np.empty(len(live) + 1, np.int64)
+    n_cand = _meeting(box, live, len(live), uav, 0, len(epoch), big, cand) if len(epoch) else 0
+    n_run = 0
     for s in range(len(epoch)):
         ux, uy = uav[s, 0], uav[s, 1]
         p = pos[epoch[s]]
         n_f = _disc_cells(ux, uy, reach_for, thr_for, nx, ny, dx, dy, fcells)
         for k in range(n_f):
             at_cell[fcells[k]] = k
+        if s % CHUNK == 0:
+            n_run = _meeting(box, cand, n_cand, uav, s, min(s + CHUNK, len(epoch)), big, run)
         m = 0  # the live particles within reach of the slot, ascending (without a branch)
-        for i in range(len(live)):
-            j = live[i]
+        for i in range(n_run):
+            j = run[i]
             ex, ey = p[j, 0] - ux, p[j, 1] - uy
             near[m] = j
             m += ex * ex + ey * ey <= big2
@@ -237,14 +279,22 @@ def path_tasks(
 
 
 @_compiled
-def cloud_sums(pos: Array, w: Array, lo: int, hi: int) -> Array:
+def cloud_sums(pos: Array, w: Array, lo: int, hi: int, box: Array) -> Array:
     """(epoch, xy) sums of pos[e, p] w[p] over the particles p = lo..hi-1, added in particle
     order from 0.0: ``np.einsum("epk,p->ek", pos[:, lo:hi], w[lo:hi])`` bit for bit (einsum's
-    loop over p is a plain running sum; tests/test_cloud_centres.py)."""
+    loop over p is a plain running sum; tests/test_cloud_centres.py). From the same reads,
+    box[0, p] and box[1, p] become the least and greatest position of particle p over the
+    epochs (``pos.min(0)``, ``pos.max(0)``)."""
     out = np.zeros((pos.shape[0], 2))
     for p in range(lo, hi):
         wp = w[p]
+        x0, y0 = pos[0, p, 0], pos[0, p, 1]
+        x1, y1 = x0, y0
         for e in range(pos.shape[0]):  # every (e, xy) its own running sum
-            out[e, 0] += pos[e, p, 0] * wp
-            out[e, 1] += pos[e, p, 1] * wp
+            x, y = pos[e, p, 0], pos[e, p, 1]
+            out[e, 0] += x * wp
+            out[e, 1] += y * wp
+            x0, x1 = min(x0, x), max(x1, x)
+            y0, y1 = min(y0, y), max(y1, y)
+        box[0, p, 0], box[0, p, 1], box[1, p, 0], box[1, p, 1] = x0, y0, x1, y1
     return out

@@ -94,34 +94,36 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
     live = np.flatnonzero(pr.part_w > 0)
     empty = np.zeros(0, int)
     none = tuple(tuple(empty for _ in pr.nodes(b)) for b in range(pr.n_agents))
-    return (
-        grid,
-        radii,
-        disc_ptr,
-        disc,
-        cloud_centres(pr),
-        np.ascontiguousarray(pr.part_pos, float),
-        live,
-        pr.weights,
-        none,
-    )
+    cc, box = centres_and_boxes(pr)
+    pos = np.ascontiguousarray(pr.part_pos, float)
+    return (grid, radii, disc_ptr, disc, cc, pos, live, pr.weights, box, none)
 
 
 def cloud_centres(pr: HorizonProblem) -> Array:
     """``pr.cloud_centres`` (the same doubles), its sums compiled when every track is one run
     of particles (as the belief stores them); else, or once computed, the property itself."""
-    if "cloud_centres" in vars(pr) or len(pr.part_w) == 0 or pr.part_w.sum() <= 0:
-        return pr.cloud_centres
+    return centres_and_boxes(pr)[0]
+
+
+def centres_and_boxes(pr: HorizonProblem) -> tuple[Array, Array]:
+    """:func:`cloud_centres` and every particle's box over the epochs, (2, particle, xy): the
+    least and greatest position (``part_pos.min(0)``, ``.max(0)``), from the sums' reads."""
+    pos = np.ascontiguousarray(pr.part_pos, float)
     track = pr.part_track
-    if len(track) > 1 and not (track[1:] >= track[:-1]).all():
-        return pr.cloud_centres
+    runs = len(track) < 2 or bool((track[1:] >= track[:-1]).all())
+    if not runs or "cloud_centres" in vars(pr) or len(pr.part_w) == 0 or pr.part_w.sum() <= 0:
+        if pr.n_epochs == 0:
+            return pr.cloud_centres, np.zeros((2, len(pr.part_w), 2))
+        return pr.cloud_centres, np.stack([pos.min(0), pos.max(0)])
     # the runs of the sorted tracks: np.unique and searchsorted's bounds, without a sort
     bounds = [0, *(np.flatnonzero(track[1:] != track[:-1]) + 1).tolist(), len(track)]
     out = np.zeros((pr.n_epochs, len(bounds) - 1, 2))
-    pos, w = np.ascontiguousarray(pr.part_pos, float), np.ascontiguousarray(pr.part_w, float)
+    box = np.empty((2, len(track), 2))
+    w = np.ascontiguousarray(pr.part_w, float)
     for j in range(len(bounds) - 1):
         lo, hi = bounds[j], bounds[j + 1]
         total = pr.part_w[lo:hi].sum()
+        sums = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi, box)
         if total > 0:  # as HorizonProblem.cloud_centres: the sums over the weights' sum
-            out[:, j] = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi) / total
-    return out
+            out[:, j] = sums / total
+    return out, box
