@@ -254,7 +254,7 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
     step = kernels.compiled_plan().agent_step
     own = path_rate(pr)
     (node_ptr, node_seg, first), seg = for_nodes(pr)
-    fixed = task_arguments(pr)[:-1]
+    fixed = task_arguments(pr)
     p, rate = pr.sensor.p_detect, pr.objective == "rate"
     agents = []
     for a in range(pr.n_agents):
@@ -288,12 +288,8 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
             aims = table.cand_aim
         ch = np.asarray(choice, np.int64).tolist()
         xy = aims[ch].tolist() if len(aims) else ch  # as Python floats
-        agents.append(
-            AgentPlan(
-                tree.routes[r].path,
-                tuple(None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True)),
-            )
-        )
+        at = [None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True)]
+        agents.append(AgentPlan(tree.routes[r].path, tuple(at)))
     return Plan(tuple(agents))
 
 

@@ -43,9 +43,7 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
                 for n, k in zip(nodes, sizes, strict=True)
             ]
         )
-    slot_ptr, aims, _, cov_ptr, cov_el = kernels.compiled_tasks().path_tasks(
-        uav, epoch, *fixed[:-1]
-    )
+    slot_ptr, aims, _, cov_ptr, cov_el = kernels.compiled_tasks().path_tasks(uav, epoch, *fixed)
     if pr.sensor.constant_pd:  # p_d's np.full, without the gather it ignores
         pd = np.full(len(aims), pr.sensor.p_detect, float)
     else:
@@ -53,7 +51,7 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
         pd = np.asarray(pr.sensor.p_d(uav[cand_slot], aims), float)
     ids = np.arange(len(epoch))
     ids.setflags(write=False)
-    node_slots = list(fixed[-1])
+    node_slots = list(_cached(pr, "no-slots", lambda: _no_slots(pr)))
     own = list(node_slots[a])
     at = np.cumsum([0, *sizes]).tolist()
     for i, n in enumerate(nodes):
@@ -77,14 +75,13 @@ def path_table(pr: HorizonProblem, a: int, r: int) -> LookTable:
 
 
 def task_arguments(pr: HorizonProblem) -> tuple[Any, ...]:
-    """``path_tasks``' arguments that do not depend on the path (kept with the problem), and
-    last the slots of every node, none."""
+    """``path_tasks``' arguments that do not depend on the path (kept with the problem)."""
     out: tuple[Any, ...] = _cached(pr, "path-tasks", lambda: _per_problem(pr))
     return out
 
 
 def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
-    """The kernel's arguments that do not depend on the path, and every node without slots."""
+    """The kernel's arguments that do not depend on the path."""
     if pr.required_epochs > pr.n_epochs:
         raise ValueError(f"routes need {pr.required_epochs} epochs, particles have {pr.n_epochs}")
     g, s = pr.grid, pr.sensor
@@ -92,11 +89,15 @@ def _per_problem(pr: HorizonProblem) -> tuple[Any, ...]:
     radii = np.array([s.r_for + TOL, within_sq(s.r_for), s.r_fov + TOL, within_sq(s.r_fov)])
     grid = np.array([g.nx, g.ny, g.dx, g.dy], float)
     live = np.flatnonzero(pr.part_w > 0)
-    empty = np.zeros(0, int)
-    none = tuple(tuple(empty for _ in pr.nodes(b)) for b in range(pr.n_agents))
     cc, box = centres_and_boxes(pr)
     pos = np.ascontiguousarray(pr.part_pos, float)
-    return (grid, radii, disc_ptr, disc, cc, pos, live, pr.weights, box, none)
+    return (grid, radii, disc_ptr, disc, cc, pos, live, pr.weights, box)
+
+
+def _no_slots(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
+    """[agent][node] -> no slot: the node slots of a table of one path, before its own."""
+    empty = np.zeros(0, int)
+    return tuple(tuple(empty for _ in pr.nodes(b)) for b in range(pr.n_agents))
 
 
 def cloud_centres(pr: HorizonProblem) -> Array:
