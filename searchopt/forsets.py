@@ -74,12 +74,11 @@ def flown_segments(
         root = [tuple(map(float, ag.position))] + [tuple(pos[v]) for v in ag.committed]
         for p, q in zip(root[:-1], root[1:], strict=True):
             occ.append((first[-1], seg_id.setdefault((*p, *q), len(seg_id))))
-        g, last = first[-1], ag.committed[-1]
-        for n, node in enumerate(pr.nodes(a)[1:], start=1):
-            pre = node.prefix
-            key = (*pos[pre[-2] if len(pre) > 1 else last], *pos[pre[-1]])
+        g, edges = first[-1], pr.trees[a].rows.edges.tolist()
+        for n, (u, v) in enumerate(edges[1:], start=1):  # a node flies its last edge
+            key = (*pos[u], *pos[v])
             occ.append((g + n, seg_id.setdefault(key, len(seg_id))))
-        first.append(first[-1] + len(pr.nodes(a)))
+        first.append(first[-1] + len(edges))
     return list(seg_id), occ, first
 
 

@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import math
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
@@ -61,39 +63,69 @@ class Route:
         return self.length_km / speed
 
 
+class RouteRows(NamedTuple):
+    """An agent's routes as arrays, route after route (route r: rows cut[r]:cut[r + 1] of
+    ``epochs`` and ``uav``, the values of its :class:`Route`), for loops over the routes
+    without a Python object per route or node."""
+
+    cut: Array
+    epochs: Array
+    uav: Array
+    km: Array  # each route's length_km
+    chains: Array  # (routes, horizon + 1): each route's nodes
+    paths: Array  # (routes, horizon + 1): each route's path
+    edges: Array  # (nodes, 2): the vertices (u, v) of each node's last edge; row 0 -1, -1
+
+
 @dataclass(frozen=True, eq=False)
 class RouteTree:
     """One agent's route tree: the nodes (0 = committed route) and one route per path.
 
     It remembers what it was built from (graph, agent, horizon, step), so a problem handed a
-    tree can check that the tree is its own.
+    tree can check that the tree is its own. The routes are kept as arrays (``rows``); the
+    :class:`RouteNode` and :class:`Route` objects are made when first asked for (the
+    decoupled planner and the simulator read arrays and one route per agent).
     """
 
-    nodes: tuple[RouteNode, ...]
-    routes: tuple[Route, ...]
     graph: Graph
     agent: AgentState
     horizon: int
     step: float
-    # (cut, epochs, uav, km, chains) as the builders have them: see :attr:`rows`
-    flat: tuple[Array, Array, Array, Array, Array] | None = field(default=None, repr=False)
+    rows: RouteRows = field(repr=False)
+    committed_km: float  # the committed stretch's length: nodes[0].end_km
+    n_epochs: int  # epochs 0..n-1 that some route of this tree reaches
+    make_nodes: Callable[[], tuple[RouteNode, ...]] = field(repr=False)
 
     @cached_property
-    def rows(self) -> tuple[Array, Array, Array, Array, Array]:
-        """Every route's epochs and UAV positions, route after route (route r: rows
-        cut[r]:cut[r + 1]; the same values as its ``epochs`` and ``uav``), each route's
-        length_km and its nodes (one row per route): (cut, epochs, uav, km, chains), for loops
-        over the routes without a Python call per route."""
-        if self.flat is not None:
-            return self.flat
-        sizes = [len(r.epochs) for r in self.routes]
-        cut = np.cumsum([0, *sizes]).astype(np.int64)
-        epochs = np.concatenate([np.zeros(0, np.int64)] + [r.epochs for r in self.routes])
-        uav = np.concatenate([np.zeros((0, 2))] + [r.uav.reshape(-1, 2) for r in self.routes])
-        km = np.array([r.length_km for r in self.routes], float)
-        chains = np.array([r.nodes for r in self.routes], np.int64)
-        chains = chains.reshape(len(self.routes), self.horizon + 1)  # every path: horizon edges
-        return cut, epochs.astype(np.int64), uav, km, chains
+    def nodes(self) -> tuple[RouteNode, ...]:
+        return self.make_nodes()
+
+    @cached_property
+    def routes(self) -> tuple[Route, ...]:
+        return tuple(self._route_at(r) for r in range(len(self.rows.paths)))
+
+    @cached_property
+    def _made(self) -> dict[int, Route]:
+        return {}
+
+    @cached_property
+    def _index(self) -> dict[tuple[int, ...], int]:
+        return {tuple(p): r for r, p in enumerate(self.rows.paths.tolist())}
+
+    def _route_at(self, r: int) -> Route:
+        """Route r from the rows, made once (the same object from ``routes`` and ``route``)."""
+        out = self._made.get(r)
+        if out is None:
+            rows = self.rows
+            a, b = int(rows.cut[r]), int(rows.cut[r + 1])
+            out = self._made[r] = Route(
+                tuple(rows.paths[r].tolist()),
+                tuple(rows.chains[r].tolist()),
+                rows.epochs[a:b],
+                rows.uav[a:b],
+                float(rows.km[r]),
+            )
+        return out
 
     def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
         return (
@@ -104,19 +136,10 @@ class RouteTree:
         )
 
     def route(self, path: tuple[int, ...]) -> Route:
-        path = tuple(path)
-        for r in self.routes:
-            if r.path == path:
-                return r
-        raise KeyError(path)
-
-    @cached_property  # the tree is frozen: read by every snapshot and path table
-    def n_epochs(self) -> int:
-        """Epochs 0..n-1 that some route of this tree reaches."""
-        if not self.routes:
-            return 0
-        # every node lies on some route (the root on all): the nodes' epochs are the routes'
-        return max((n.epochs[-1] + 1 for n in self.nodes if n.epochs), default=0)
+        r = self._index.get(tuple(path))
+        if r is None:
+            raise KeyError(path)
+        return self._route_at(r)
 
 
 def candidate_paths(graph: Graph, agent: AgentState, horizon: int) -> list[tuple[int, ...]]:
@@ -193,6 +216,7 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     rows: list[int] = []  # every route's rows, route after route
     cut = [0]
     chains: list[tuple[int, ...]] = []
+    edges = [(-1, -1)]  # each node's last edge
     paths = candidate_paths(graph, agent, horizon)
     n0 = len(ep0)
     for path in paths:
@@ -208,6 +232,7 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
                 ep = _epochs_in(start, end, step)
                 n = index[pre] = len(info)
                 info.append((parent, pre, ep, start, end, n0 + len(flat) // 2))
+                edges.append((path[j - 1], path[j]))
                 den = max(end - start, 1e-12)
                 for k in ep:
                     f = (k * step - start) / den
@@ -229,14 +254,18 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     )
     take = np.array(rows, dtype=np.int64)
     uav, eps = _frozen(uav_nodes[take]), _frozen(k_nodes[take])
-    routes = tuple(
-        Route(tuple(path), chain, eps[a:b], uav[a:b], info[chain[-1]][4])
-        for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
+    by_route = RouteRows(
+        np.array(cut, np.int64),
+        eps.astype(np.int64, copy=False),
+        uav,
+        np.array([info[c[-1]][4] for c in chains], float),
+        np.array(chains, np.int64).reshape(len(paths), horizon + 1),
+        np.array(paths, np.int64).reshape(len(paths), horizon + 1),
+        np.array(edges, np.int64).reshape(len(info), 2),
     )
-    km = np.array([r.length_km for r in routes], float)
-    chain_rows = np.array(chains, np.int64).reshape(len(routes), horizon + 1)
-    by_route = (np.array(cut, np.int64), eps.astype(np.int64, copy=False), uav, km, chain_rows)
-    return RouteTree(nodes, routes, graph, agent, horizon, step, by_route)
+    # every node lies on some route (the root on all): the nodes' epochs are the routes'
+    n_ep = max((n.epochs[-1] + 1 for n in nodes if n.epochs), default=0) if paths else 0
+    return RouteTree(graph, agent, horizon, step, by_route, lc, n_ep, lambda: nodes)
 
 
 _ADJ_KM: weakref.WeakKeyDictionary[Graph, Array] = weakref.WeakKeyDictionary()
@@ -303,26 +332,31 @@ def _compiled_tree(
     root = jit.compiled_routes().along(np.array(pts, float), np.asarray(ep0) * step)
     uav_nodes = _frozen(np.concatenate([root, flat]))  # its slices are read-only too
     k_nodes = np.concatenate([np.asarray(ep0, dtype=int), k_flat])
-    pl = paths.tolist()
-    nodes = [RouteNode(-1, (), ep0, 0.0, lc, uav_nodes[:n0])]
-    ends = [lc]
-    for (par, p, d, f, c, at), (s, e) in zip(node_i.tolist(), node_f.tolist(), strict=True):
-        at += n0
-        nodes.append(
-            RouteNode(
-                par, tuple(pl[p][1 : d + 1]), tuple(range(f, f + c)), s, e, uav_nodes[at : at + c]
-            )
-        )
-        ends.append(e)
-    uav, eps = _frozen(uav_nodes[rows]), _frozen(k_nodes[rows])
-    cl = cut.tolist()
-    routes = tuple(
-        Route(tuple(path), tuple(chain), eps[a:b], uav[a:b], ends[chain[-1]])
-        for path, chain, a, b in zip(pl, chains.tolist(), cl[:-1], cl[1:], strict=True)
+
+    def make_nodes() -> tuple[RouteNode, ...]:
+        pl = paths.tolist()
+        nodes = [RouteNode(-1, (), ep0, 0.0, lc, uav_nodes[:n0])]
+        for (par, p, d, f, c, at), (s, e) in zip(node_i.tolist(), node_f.tolist(), strict=True):
+            at += n0
+            pre = tuple(pl[p][1 : d + 1])
+            nodes.append(RouteNode(par, pre, tuple(range(f, f + c)), s, e, uav_nodes[at : at + c]))
+        return tuple(nodes)
+
+    ends = np.concatenate([[lc], node_f[:, 1]])
+    edges = np.full((len(node_i) + 1, 2), -1, np.int64)
+    edges[1:, 0] = paths[node_i[:, 1], node_i[:, 2] - 1]
+    edges[1:, 1] = paths[node_i[:, 1], node_i[:, 2]]
+    by_route = RouteRows(
+        cut,
+        _frozen(k_nodes[rows]),
+        _frozen(uav_nodes[rows]),
+        ends[chains[:, -1]],
+        chains,
+        paths,
+        edges,
     )
-    km = np.array([r.length_km for r in routes], float)
-    by_route = (cut, eps, uav, km, chains)
-    return RouteTree(tuple(nodes), routes, graph, agent, horizon, step, by_route)
+    n_ep = int(k_nodes.max()) + 1 if len(k_nodes) and len(paths) else 0
+    return RouteTree(graph, agent, horizon, step, by_route, lc, n_ep, make_nodes)
 
 
 def _frozen(a: Array) -> Array:

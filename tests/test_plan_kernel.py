@@ -112,7 +112,9 @@ def test_argmax_is_numpys(x):
     assert kernels.compiled_plan()._argmax(x) == int(np.argmax(x))
 
 
-def test_tree_rows_are_the_routes_one_after_another(monkeypatch):
+def test_tree_rows_are_the_nodes_along_each_path(monkeypatch):
+    # the rows against the candidate paths and the nodes: a path's nodes are those whose
+    # prefixes start it, its slots their epochs and positions in turn
     pr = make_problem(2, n_agents=3, n_particles=4, scale=2.0, horizon=3)
     kernels.compiled_plan()  # numba started: the problem's trees are the compiled ones
     pr = replace(pr, trees=())
@@ -123,20 +125,32 @@ def test_tree_rows_are_the_routes_one_after_another(monkeypatch):
         for t in pr.trees:
             numpy_trees.append(route_tree(t.graph, t.agent, t.horizon, t.step))
     for a in range(pr.n_agents):
-        tree = pr.trees[a]
-        by_hand = (
-            np.cumsum([0] + [len(r.epochs) for r in tree.routes]),
-            np.concatenate([r.epochs for r in tree.routes]),
-            np.concatenate([r.uav for r in tree.routes]),
-            np.array([r.length_km for r in tree.routes]),
-            np.array([r.nodes for r in tree.routes]),  # every path has `horizon` edges
-        )
-        numpy_tree = numpy_trees[a]
-        derived = replace(tree, flat=None).rows  # from the routes, as a tree without them
-        for rows in (tree.rows, numpy_tree.rows, derived):
-            for got, want in zip(rows, by_hand, strict=True):
+        for tree in (pr.trees[a], numpy_trees[a]):
+            nodes = tree.nodes
+            of = {n.prefix: i for i, n in enumerate(nodes)}
+            paths = pr.candidate_paths(a)
+            chains = [[of[p[1 : j + 1]] for j in range(len(p))] for p in paths]
+            edges = np.full((len(nodes), 2), -1)
+            for p, c in zip(paths, chains, strict=True):
+                for j in range(1, len(p)):
+                    edges[c[j]] = p[j - 1], p[j]
+            by_hand = (
+                np.cumsum([0] + [sum(len(nodes[n].epochs) for n in c) for c in chains]),
+                np.concatenate([[k for n in c for k in nodes[n].epochs] for c in chains]),
+                np.concatenate([nodes[n].uav for c in chains for n in c]),
+                np.array([nodes[c[-1]].end_km for c in chains]),
+                np.array(chains),
+                np.array(paths),
+                edges,
+            )
+            for got, want in zip(tree.rows, by_hand, strict=True):
                 np.testing.assert_array_equal(got, want)
-            assert rows[0].dtype == rows[1].dtype == rows[4].dtype == np.int64
+                assert got.dtype == want.dtype or got.dtype.kind == "f"
+            assert tree.committed_km == nodes[0].end_km
+            assert tree.n_epochs == 1 + max(max(n.epochs, default=0) for n in nodes)
+            for r, route in enumerate(tree.routes):  # made from the rows, once
+                assert route is tree.route(route.path)
+                assert route.path == paths[r] and route.nodes == tuple(chains[r])
 
 
 def test_a_changed_dependency_resets_the_disk_cache():
@@ -169,7 +183,9 @@ def test_route_segments_are_forpaths(own):
         (node_ptr, node_seg, first), _ = forpath.for_nodes(pr)
         for a in range(pr.n_agents):
             nodes = node_ptr[first[a] : first[a + 1] + 1]
-            got = kernels.compiled_plan()._route_segments(nodes, node_seg, pr.trees[a].rows[4], own)
+            got = kernels.compiled_plan()._route_segments(
+                nodes, node_seg, pr.trees[a].rows.chains, own
+            )
             want = forpath._routes(pr, a, bool(own))
             for x, y in zip(got, want, strict=True):
                 np.testing.assert_array_equal(x, y)

@@ -242,7 +242,7 @@ def one_call_applies(pr: HorizonProblem) -> bool:
     """True when :func:`_plan_decoupled` plans ``pr``: numba there, P_D constant, no slew limit
     (``best_schedule``'s compiled case, tasks of the chosen path only), every agent a route."""
     fit = kernels.AVAILABLE and pr.sensor.constant_pd and pr.sensor.slew_km is None
-    return fit and all(t.routes for t in pr.trees)  # (else _pick's argmax of nothing)
+    return fit and all(len(t.rows.paths) for t in pr.trees)  # else _pick's argmax of nothing
 
 
 def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
@@ -259,24 +259,24 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
     agents = []
     for a in range(pr.n_agents):
         tree = pr.trees[a]
-        cut, epochs, uav, km, chains = tree.rows
-        km0 = tree.nodes[0].end_km if own else 0.0
+        rows = tree.rows
+        km0 = tree.committed_km if own else 0.0
         nodes = node_ptr[first[a] : first[a + 1] + 1]
         r, one_each, _, aims, _, _, choice = step(
             nodes,
             node_seg,
-            chains,
+            rows.chains,
             int(own),
             *seg,
             u,
             p,
             rate,
-            km,
+            rows.km,
             km0,
             pr.speed,
-            cut,
-            epochs,
-            uav,
+            rows.cut,
+            rows.epochs,
+            rows.uav,
             *fixed,
         )
         if one_each:  # as plan_gbmps: the path's table, then the exact assignment
@@ -289,7 +289,7 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
         ch = np.asarray(choice, np.int64).tolist()
         xy = aims[ch].tolist() if len(aims) else ch  # as Python floats
         at = [None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True)]
-        agents.append(AgentPlan(tree.routes[r].path, tuple(at)))
+        agents.append(AgentPlan(tuple(rows.paths[r].tolist()), tuple(at)))
     return Plan(tuple(agents))
 
 
