@@ -10,9 +10,9 @@ pruning_mass, the bin table's pairs, _surviving (G_k's join), route_tree, forpat
 and forsets._segment_cells (its memo warm), and the particle prediction. It runs on checkouts
 from before the third pass too, so that old and new can be timed back to back.
 ``--profile``: a cProfile (CPU clock) of 200 replans instead of the replays. ``--plan``: the
-plan stage alone instead, on 20 snapshots per run (every third step), each planned 15 times
-afresh (its per-problem caches dropped): the mean over snapshots of the least CPU time, a
-measure that the machine's other jobs inflate less than medians.
+three stages instead, on 20 instants (every third step), each replanned 15 times afresh (no
+remembered G_k, the problem's caches dropped): per stage the mean over instants of its least
+CPU time, a measure that the machine's other jobs inflate less than medians.
 """
 
 from __future__ import annotations
@@ -66,28 +66,39 @@ def replan(sim: Simulator) -> tuple[float, float, float]:
 
 
 def plan_min() -> None:
-    """Mean over snapshots of the least CPU time of the decoupled plan stage (15 repeats)."""
+    """Per stage (graph, problem, plan) the mean over snapshots of its least CPU time over 15
+    repeats, each repeat doing the stage's whole work (no remembered G_k, problem caches
+    dropped)."""
     from searchopt.looks import _INDEX
 
     sc = load_scenario(scenario_path("paper"))
-    best = []
+    best: list[list[float]] = []
     for seed in range(2):
         sim = Simulator(sc, planner="coupled", agents=4, seed=seed)
         for k in range(30):
             sim.step()
             if k % 3:
                 continue
-            pr = snapshot(sim.world, fixed=False)
-            _ = pr.trees, pr.weights
-            plan_gbmps(pr, "decoupled", None)  # numba started, compiled loops loaded
-            t = np.inf
+            replan(sim)  # numba started, compiled loops loaded
+            t = [np.inf] * 3
             for _ in range(15):
-                _INDEX.pop(pr, None)  # the per-problem caches: every repeat does all the work
+                graph_memo.clear()
                 c0 = time.process_time()
+                sim.world.regenerate_graph()
+                c1 = time.process_time()
+                pr = snapshot(sim.world, fixed=False)
+                _ = pr.trees, pr.weights
+                c2 = time.process_time()
+                _INDEX.pop(pr, None)
                 plan_gbmps(pr, "decoupled", None)
-                t = min(t, time.process_time() - c0)
+                c3 = time.process_time()
+                t = [min(a, b) for a, b in zip(t, (c1 - c0, c2 - c1, c3 - c2), strict=True)]
             best.append(t)
-    print(f"plan stage (ms CPU, least of 15, mean over {len(best)}): {1e3 * np.mean(best):.3f}")
+    g, p, q = 1e3 * np.mean(best, axis=0)
+    print(
+        f"least of 15 (ms CPU, mean over {len(best)}): graph {g:.3f} problem {p:.3f} "
+        f"plan {q:.3f} total {g + p + q:.3f}"
+    )
 
 
 def main() -> None:
