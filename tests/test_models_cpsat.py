@@ -107,3 +107,21 @@ def test_eager_and_lazy_rows_prove_brute_forces_optimum(seed: int) -> None:
         assert be.eager is eager
         assert res.status == "optimal" and close(res.objective, best), (eager, res.objective, best)
         assert res.bound is not None and res.bound >= best * (1 - 1e-6)
+
+
+@pytest.mark.parametrize(
+    ("name", "phase"),
+    [
+        ("paper-1a-h3-rate", True),  # one agent, all rows at once
+        ("small-1a-h2-rate", True),
+        ("small-2a-h2-rate", False),  # two agents
+        ("paper-2a-h3-rate", False),
+        ("small-2a-h2-slew-rate", True),  # slew
+        ("tiny-1a-h3-falloff-reward", False),  # one agent, but varying P_D: rows lazily
+    ],
+)
+def test_route_phase_rule(name: str, phase: bool) -> None:
+    """The route-fixed first phase by default under slew, or with one agent and all rows at once."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    md, be = _chain(pr, Budget(time_limit=30))
+    assert cpsat.default_route_phase(md) is phase and be.route_phase is phase

@@ -84,7 +84,7 @@ def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int) -> None:
 @pytest.mark.parametrize("seed", SEEDS[:8])
 def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
     """With the phase (one loop iteration more), the proven optimum is brute force's; the
-    default runs it under slew only."""
+    default runs it under slew and with one agent and all rows at once."""
     pr = tiny(seed)
     best = bruteforce.solve(pr).objective
     budget = Budget(time_limit=30)
@@ -100,6 +100,6 @@ def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
         assert res.status == "optimal" and close(res.objective, best)
         assert res.bound is not None and res.bound >= best * (1 - 1e-6)
         assert len(be.solves) == res.info["iterations"]
-        ran = phase or be.md.n_slew_rows > 0
+        ran = phase or cpsat.default_route_phase(be.md)
         assert not be.route_phase  # spent (or never on)
         assert int(res.info["iterations"]) >= (2 if ran else 1)  # type: ignore[call-overload]

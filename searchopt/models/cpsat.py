@@ -83,13 +83,9 @@ class CpsatBackend:
     the J10 rows' f variables follow (:mod:`.cpsat_cuts`, opt-in: slower in CP-SAT although its
     LP is tighter).
 
-    ``route_phase`` (default: under slew, ``md.n_slew_rows > 0``): the first solve is the master
-    with the hint's routes fixed, a "partial" master whose best plan the loop takes as its
-    incumbent, lambda and next hint (:meth:`_route_fixed`; models/README.md "CP-SAT
-    parameters"). Under slew GBMPS's schedules are far below the route-fixed optima, and CP-SAT
-    found its own hint's routes' optimum in a tenth of its full solve; without slew the second
-    CP-SAT start cost more than it saved on the small instances (exact-tried.md, "CP-SAT within
-    3x, fifth session").
+    ``route_phase`` (default: :func:`default_route_phase`): the first solve is the master with the
+    hint's routes fixed, a "partial" master whose best plan the loop takes as its incumbent,
+    lambda and next hint (:meth:`_route_fixed`; models/README.md "CP-SAT parameters").
 
     ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
     (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
@@ -106,8 +102,8 @@ class CpsatBackend:
     ) -> None:
         self.md, self.budget = md, budget
         self.eager = eager_rows(md) if eager is None else eager
-        # the route-fixed first phase (:meth:`_route_fixed`): by default under slew only
-        self.route_phase = md.n_slew_rows > 0 if route_phase is None else route_phase
+        # the route-fixed first phase (:meth:`_route_fixed`)
+        self.route_phase = default_route_phase(md) if route_phase is None else route_phase
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
         self.S = SCALE / (big if big > 0 else 1.0)
@@ -321,6 +317,22 @@ def eager_rows(md: ModelData) -> bool:
     if md.n_slew_rows or np.any(md.kind == T):
         return False
     return int(np.prod(np.bincount(md.leaf_agent).astype(float))) <= EAGER_COMBOS
+
+
+def default_route_phase(md: ModelData) -> bool:
+    """Whether CP-SAT's first solve is the route-fixed phase: under slew, or with one agent and
+    every row at once (:func:`eager_rows`).
+
+    Under slew GBMPS's schedules are far below the route-fixed optima, and CP-SAT found its own
+    hint's routes' optimum in a tenth of its full solve (exact-tried.md, "CP-SAT within 3x,
+    fifth session"). With one agent the hint's route is one of at most :data:`EAGER_COMBOS`,
+    the phase's LP with all rows is near-integral, and its optimum as hint and lambda leaves the
+    full master little but the proof (paper-1a-h3-rate's root LP is the optimum): CP-SAT's
+    deterministic time over ten seeds 0.113 -> 0.065 there, small-1a-h4-reward 0.291 -> 0.134;
+    the second CP-SAT start costs 5-15 ms where the hint is already optimal (small-1a-h2-rate)
+    and more than it saves with two agents (small-2a-h1-reward; exact-tried.md, "sixth
+    session")."""
+    return md.n_slew_rows > 0 or (md.problem.n_agents == 1 and eager_rows(md))
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
