@@ -112,8 +112,9 @@ def test_eager_and_lazy_rows_prove_brute_forces_optimum(seed: int) -> None:
 @pytest.mark.parametrize(
     ("name", "phase"),
     [
-        ("paper-1a-h3-rate", True),  # one agent, all rows at once
-        ("small-1a-h2-rate", True),
+        ("paper-1a-h3-rate", True),  # one agent, horizon 3, all rows at once
+        ("small-1a-h4-reward", True),
+        ("small-1a-h2-rate", False),  # horizon 2
         ("small-2a-h2-rate", False),  # two agents
         ("paper-2a-h3-rate", False),
         ("small-2a-h2-slew-rate", True),  # slew
@@ -121,7 +122,8 @@ def test_eager_and_lazy_rows_prove_brute_forces_optimum(seed: int) -> None:
     ],
 )
 def test_route_phase_rule(name: str, phase: bool) -> None:
-    """The route-fixed first phase by default under slew, or with one agent and all rows at once."""
+    """The route-fixed first phase by default under slew, or with one agent, a horizon of at
+    least 3 and all rows at once."""
     pr = HorizonProblem.load(INST / f"{name}.json")
     md, be = _chain(pr, Budget(time_limit=30))
     assert cpsat.default_route_phase(md) is phase and be.route_phase is phase

@@ -84,7 +84,7 @@ def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int) -> None:
 @pytest.mark.parametrize("seed", SEEDS[:8])
 def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
     """With the phase (one loop iteration more), the proven optimum is brute force's; the
-    default runs it under slew and with one agent and all rows at once."""
+    default runs it under slew and with one agent over 3+ steps, all rows at once."""
     pr = tiny(seed)
     best = bruteforce.solve(pr).objective
     budget = Budget(time_limit=30)

@@ -36,6 +36,7 @@ ROUTE_PHASE = 0.2  # at most this share of the first master's time for the route
 # all rows in CP-SAT's LP from the start (not lazily) up to this many route combinations (the
 # product of the agents' route counts), constant P_D and no slew rows (:class:`CpsatBackend`)
 EAGER_COMBOS = 16
+PHASE_HORIZON = 3  # the route-fixed phase without slew: one agent, at least this horizon
 
 
 def _option(p: Any, k: str, v: Any) -> None:
@@ -320,19 +321,21 @@ def eager_rows(md: ModelData) -> bool:
 
 
 def default_route_phase(md: ModelData) -> bool:
-    """Whether CP-SAT's first solve is the route-fixed phase: under slew, or with one agent and
-    every row at once (:func:`eager_rows`).
+    """Whether CP-SAT's first solve is the route-fixed phase: under slew, or with one agent, a
+    horizon of at least :data:`PHASE_HORIZON` and every row at once (:func:`eager_rows`).
 
     Under slew GBMPS's schedules are far below the route-fixed optima, and CP-SAT found its own
     hint's routes' optimum in a tenth of its full solve (exact-tried.md, "CP-SAT within 3x,
     fifth session"). With one agent the hint's route is one of at most :data:`EAGER_COMBOS`,
     the phase's LP with all rows is near-integral, and its optimum as hint and lambda leaves the
     full master little but the proof (paper-1a-h3-rate's root LP is the optimum): CP-SAT's
-    deterministic time over ten seeds 0.113 -> 0.065 there, small-1a-h4-reward 0.291 -> 0.134;
-    the second CP-SAT start costs 5-15 ms where the hint is already optimal (small-1a-h2-rate)
-    and more than it saves with two agents (small-2a-h1-reward; exact-tried.md, "sixth
-    session")."""
-    return md.n_slew_rows > 0 or (md.problem.n_agents == 1 and eager_rows(md))
+    deterministic time over ten seeds 0.113 -> 0.065 there, small-1a-h4-reward 0.291 -> 0.134.
+    Over one or two steps the coupled schedule was already the optimum (small-1a-h2-rate,
+    tiny-1a-h1-reward) and the second CP-SAT start only cost 2-8 ms; with two agents it cost
+    more than it saved (small-2a-h1-reward; exact-tried.md, "sixth session")."""
+    if md.n_slew_rows:
+        return True
+    return md.problem.n_agents == 1 and md.problem.horizon >= PHASE_HORIZON and eager_rows(md)
 
 
 def solve(problem: HorizonProblem, budget: Budget) -> SolveResult:
