@@ -30,8 +30,9 @@ Array = np.ndarray
 # small-2a-h2-slew-rate, where the flow takes 0.9 s), larger ones go to the sequence flow
 COMPACT_FIRST_S = 0.5
 # ... unless it has failed to close this many leaves of the solve, and more often than it closed
-# one (paper-4a-h3-slew-rate: 10 of 11 open after 0.5 s, exact-tried.md)
-COMPACT_GIVE_UP = 2
+# one (paper-4a-h3-slew-rate: 10 of 11 open after 0.5 s, exact-tried.md; 2 until the ninth
+# session: the second failure cost 0.5 s, the small slew instances' compact MIPs close)
+COMPACT_GIVE_UP = 1
 # the first flow MIP of a solve runs at once rather than waiting behind its flow LP's bound: the
 # Lagrangian fixing of the later leaves needs its incumbent (exact-tried.md, eighth session)
 FIRST_FLOW_MIP_AT_ONCE = True

@@ -93,6 +93,7 @@ class RouteBranching:
         # they force to 0, :meth:`_dead`); the positive and negative parts of the rows
         self.cur = (np.zeros(md.n), md.ub.astype(float))
         self.parts: tuple[sp.csr_matrix, sp.csr_matrix] | None = None
+        self.dead: dict[tuple[int, ...], Array] = {}  # route tuple -> :meth:`_dead`'s columns
         self.last_y: Array | None = None  # row duals of the last node LP (under the flow)
 
     # ---- Backend ---------------------------------------------------------------------------
@@ -109,7 +110,7 @@ class RouteBranching:
         a, lo, hi = matrix(rows, self.md.n)
         self.lp.addRows(a.shape[0], lo, hi, a.nnz, a.indptr[:-1], a.indices, a.data)
         self.fixed.add_rows(a, lo, hi)
-        self.parts = None
+        self.parts, self.dead = None, {}
 
     def solve(
         self, time_limit: float, start: Array | None, rel_gap: float, abs_gap: float
@@ -331,7 +332,11 @@ class RouteBranching:
         md = self.md
         cl, cu = np.zeros(md.n), md.ub.astype(float)
         cl[md.z0 : md.y0], cu[md.z0 : md.y0] = self.fixed.zbounds(fix)
-        cu[self._dead(cl, cu)] = 0.0
+        dead = self.dead.get(fix)
+        if dead is None:  # (a node's bounds are asked for up to three times: its key, its
+            # sibling's duals, its LP)
+            dead = self.dead[fix] = np.flatnonzero(self._dead(cl, cu)).astype(np.int32)
+        cu[dead] = 0.0
         return cl, cu
 
     def _dead(self, cl: Array, cu: Array) -> Array:

@@ -154,8 +154,10 @@ class LeafFlow:
         keys: list[int] = []
         for t, (g, k) in enumerate(zip(touched, ks, strict=True)):  # J4 on the leaf's tasks
             c = sub.indices[sub.indptr[g] : sub.indptr[g + 1]]
-            idx = np.r_[ubase[t] + np.arange(k), c]
-            rows.append((idx, np.r_[np.ones(k), -np.ones(len(c))], -math.inf, 0.0))
+            idx = np.concatenate((ubase[t] + np.arange(k), c))  # (not np.r_: 8 000 rows)
+            coef = np.ones(len(idx))
+            coef[k:] = -1.0
+            rows.append((idx, coef, -math.inf, 0.0))
             kinds.append(J4)
             keys.append(int(u1[g]))
         base = int(ubase[-1])
@@ -191,7 +193,9 @@ class LeafFlow:
             base += nv
         self.n = base
         for x, vs in into.items():  # F1: in(T_c) = x_c
-            rows.append((np.r_[vs, x], np.r_[np.ones(len(vs)), -1.0], 0.0, 0.0))
+            coef = np.ones(len(vs) + 1)
+            coef[-1] = -1.0
+            rows.append((np.array([*vs, x]), coef, 0.0, 0.0))
             kinds.append(FLOW)
             keys.append(-1)
         for t, g in enumerate(touched):  # F2 where an explicit arc covers g twice
@@ -203,17 +207,19 @@ class LeafFlow:
             if not len(f):
                 continue
             c = sub.indices[sub.indptr[g] : sub.indptr[g + 1]]
-            idx = np.r_[ubase[t], c, f]
-            rows.append((idx, np.r_[1.0, -np.ones(len(c)), np.ones(len(f))], -math.inf, 0.0))
+            idx = np.concatenate(([ubase[t]], c, f))
+            coef = np.ones(len(idx))
+            coef[1 : 1 + len(c)] = -1.0
+            rows.append((idx, coef, -math.inf, 0.0))
             kinds.append(F2)
             keys.append(int(u1[g]))
         nc = md.lt.n_cands
         for lf in combo:  # J7 beyond EXPLICIT periods: x_k + x_c - tasks between <= 1
             for k, c, mid in _far_pairs(md, lf):
                 m = pos[mid]
-                rows.append(
-                    (np.r_[pos[k], pos[c], m], np.r_[1.0, 1.0, -np.ones(len(m))], -math.inf, 1.0)
-                )
+                coef = -np.ones(len(m) + 2)
+                coef[:2] = 1.0
+                rows.append((np.concatenate(([pos[k], pos[c]], m)), coef, -math.inf, 1.0))
                 kinds.append(J7)
                 keys.append(nc * k + c)
         self.rows = rows
