@@ -127,3 +127,22 @@ def test_route_phase_rule(name: str, phase: bool) -> None:
     pr = HorizonProblem.load(INST / f"{name}.json")
     md, be = _chain(pr, Budget(time_limit=30))
     assert cpsat.default_route_phase(md) is phase and be.route_phase is phase
+
+
+@pytest.mark.parametrize(
+    ("name", "limit"),
+    [
+        ("small-2a-h2-rate", 0),  # two agents, all rows at once, no route phase
+        ("small-2a-h1-reward", 0),
+        ("small-1a-h2-rate", 1),  # one agent
+        ("paper-1a-h3-rate", 1),  # the route phase's optimum is the hint
+        ("paper-2a-h3-rate", 1),  # rows lazily
+        ("small-2a-h2-slew-rate", 1),  # slew
+    ],
+)
+def test_hint_phase_rule(name: str, limit: int) -> None:
+    """CP-SAT walks the hint first (hint_conflict_limit 1) except with two or more agents, all
+    rows at once and no route phase."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    _, be = _chain(pr, Budget(time_limit=30))
+    assert be.hint_limit == limit

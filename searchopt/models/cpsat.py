@@ -105,6 +105,14 @@ class CpsatBackend:
         self.eager = eager_rows(md) if eager is None else eager
         # the route-fixed first phase (:meth:`_route_fixed`)
         self.route_phase = default_route_phase(md) if route_phase is None else route_phase
+        # the hint phase (CP-SAT walks the hint before its search) off with two or more agents,
+        # all rows at once and no route phase: there the LP search's first dive found the
+        # optimum, and the walk cost a quarter of CP-SAT's time (small-2a-h2-rate, ten seeds:
+        # deterministic time 0.046 -> 0.035; exact-tried.md, "sixth session"). It pays where
+        # the hint is a route phase's optimum (paper-1a-h3-rate: 0.065 -> 0.524 without it) and
+        # on the long searches (paper-2a-h3-rate: 0.50 -> 0.58)
+        multi = md.problem.n_agents >= 2
+        self.hint_limit = 0 if self.eager and multi and not self.route_phase else 1
         self.m = cp_model.CpModel()
         big = float(np.max(np.abs(md.c_reward))) if md.n else 0.0
         self.S = SCALE / (big if big > 0 else 1.0)
@@ -272,7 +280,7 @@ class CpsatBackend:
                 'subsolvers: "lp_search"'
             )
         p.add_lp_constraints_lazily = not self.eager
-        p.hint_conflict_limit = 1
+        p.hint_conflict_limit = self.hint_limit
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
         p.random_seed = self.budget.seed
