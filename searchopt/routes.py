@@ -82,19 +82,26 @@ class RouteTree:
     """One agent's route tree: the nodes (0 = committed route) and one route per path.
 
     It remembers what it was built from (graph, agent, horizon, step), so a problem handed a
-    tree can check that the tree is its own. The routes are kept as arrays (``rows``); the
-    :class:`RouteNode` and :class:`Route` objects are made when first asked for (the
-    decoupled planner and the simulator read arrays and one route per agent).
+    tree can check that the tree is its own. A builder hands over what it makes first and how
+    to make the rest when first asked for: the compiled one the routes as arrays (``rows``;
+    the :class:`RouteNode` and :class:`Route` objects are made from them, a route at a time:
+    the decoupled planner and the simulator read arrays and one route per agent), the numpy
+    one the objects (the rows are made from them).
     """
 
     graph: Graph
     agent: AgentState
     horizon: int
     step: float
-    rows: RouteRows = field(repr=False)
     committed_km: float  # the committed stretch's length: nodes[0].end_km
     n_epochs: int  # epochs 0..n-1 that some route of this tree reaches
+    make_rows: Callable[[], RouteRows] = field(repr=False)
     make_nodes: Callable[[], tuple[RouteNode, ...]] = field(repr=False)
+    made_routes: tuple[Route, ...] | None = field(default=None, repr=False)  # None: from rows
+
+    @cached_property
+    def rows(self) -> RouteRows:
+        return self.make_rows()
 
     @cached_property
     def nodes(self) -> tuple[RouteNode, ...]:
@@ -102,6 +109,8 @@ class RouteTree:
 
     @cached_property
     def routes(self) -> tuple[Route, ...]:
+        if self.made_routes is not None:
+            return self.made_routes
         return tuple(self._route_at(r) for r in range(len(self.rows.paths)))
 
     @cached_property
@@ -136,7 +145,13 @@ class RouteTree:
         )
 
     def route(self, path: tuple[int, ...]) -> Route:
-        r = self._index.get(tuple(path))
+        path = tuple(path)
+        if self.made_routes is not None:
+            for route in self.made_routes:
+                if route.path == path:
+                    return route
+            raise KeyError(path)
+        r = self._index.get(path)
         if r is None:
             raise KeyError(path)
         return self._route_at(r)
@@ -216,7 +231,6 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     rows: list[int] = []  # every route's rows, route after route
     cut = [0]
     chains: list[tuple[int, ...]] = []
-    edges = [(-1, -1)]  # each node's last edge
     paths = candidate_paths(graph, agent, horizon)
     n0 = len(ep0)
     for path in paths:
@@ -232,7 +246,6 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
                 ep = _epochs_in(start, end, step)
                 n = index[pre] = len(info)
                 info.append((parent, pre, ep, start, end, n0 + len(flat) // 2))
-                edges.append((path[j - 1], path[j]))
                 den = max(end - start, 1e-12)
                 for k in ep:
                     f = (k * step - start) / den
@@ -254,18 +267,29 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     )
     take = np.array(rows, dtype=np.int64)
     uav, eps = _frozen(uav_nodes[take]), _frozen(k_nodes[take])
-    by_route = RouteRows(
-        np.array(cut, np.int64),
-        eps.astype(np.int64, copy=False),
-        uav,
-        np.array([info[c[-1]][4] for c in chains], float),
-        np.array(chains, np.int64).reshape(len(paths), horizon + 1),
-        np.array(paths, np.int64).reshape(len(paths), horizon + 1),
-        np.array(edges, np.int64).reshape(len(info), 2),
+    routes = tuple(
+        Route(tuple(path), chain, eps[a:b], uav[a:b], info[chain[-1]][4])
+        for path, chain, a, b in zip(paths, chains, cut[:-1], cut[1:], strict=True)
     )
+
+    def make_rows() -> RouteRows:
+        last = agent.committed[-1]
+        pre = [n.prefix for n in nodes[1:]]
+        return RouteRows(
+            np.array(cut, np.int64),
+            eps.astype(np.int64, copy=False),
+            uav,
+            np.array([r.length_km for r in routes], float),
+            np.array(chains, np.int64).reshape(len(paths), horizon + 1),
+            np.array(paths, np.int64).reshape(len(paths), horizon + 1),
+            np.array([(-1, -1)] + [(p[-2] if len(p) > 1 else last, p[-1]) for p in pre], np.int64),
+        )
+
     # every node lies on some route (the root on all): the nodes' epochs are the routes'
     n_ep = max((n.epochs[-1] + 1 for n in nodes if n.epochs), default=0) if paths else 0
-    return RouteTree(graph, agent, horizon, step, by_route, lc, n_ep, lambda: nodes)
+    tree = RouteTree(graph, agent, horizon, step, lc, n_ep, make_rows, lambda: nodes, routes)
+    vars(tree).update(nodes=nodes, routes=routes)  # made: the cached properties' values
+    return tree
 
 
 _ADJ_KM: weakref.WeakKeyDictionary[Graph, Array] = weakref.WeakKeyDictionary()
@@ -356,7 +380,7 @@ def _compiled_tree(
         edges,
     )
     n_ep = int(k_nodes.max()) + 1 if len(k_nodes) and len(paths) else 0
-    return RouteTree(graph, agent, horizon, step, by_route, lc, n_ep, make_nodes)
+    return RouteTree(graph, agent, horizon, step, lc, n_ep, lambda: by_route, make_nodes)
 
 
 def _frozen(a: Array) -> Array:
