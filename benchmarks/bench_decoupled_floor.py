@@ -29,7 +29,7 @@ from bench_replan import draw_ms_cpu
 from record import machine, write
 
 from searchopt.config import load_scenario
-from searchopt.planners import _jit, _jit_for, _jit_tasks, kernels
+from searchopt.planners import _jit, _jit_for, _jit_plan, _jit_tasks, kernels
 from searchopt.planners.gbmps import plan_gbmps
 from searchopt.pruning import _LAST as graph_memo
 from searchopt.resources import scenario_path
@@ -40,6 +40,9 @@ KERNELS = {
     _jit: ("greedy", "improve", "apply_all", "route_rewards"),
     _jit_tasks: ("path_tasks", "cloud_sums"),
     _jit_for: ("segment_particles",),
+    # one agent's whole step (route rewards, pick, tasks, greedy + ascent, update) in one call
+    # since 62ae3cd: the kernels above that it runs inside are not called from Python there
+    _jit_plan: ("agent_step",),
 }
 CALLS: list[tuple[Any, tuple[Any, ...]]] = []
 

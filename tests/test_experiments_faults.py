@@ -140,6 +140,28 @@ def _trivial_spec(tmp: Path, limit: float, payloads: list[dict]) -> object:
     return replace(spec, tasks=tasks)
 
 
+def test_a_dask_sweep_beside_another_cluster_on_8787_is_silent(
+    tmp_path: Path, recwarn: pytest.WarningsRecorder, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The scheduler's HTTP routes stay off distributed's default port 8787: with another
+    cluster there (a parallel test, a second sweep) it warned, and the warning broke the one-line
+    stderr of an interrupted sweep."""
+    pytest.importorskip("distributed")
+    import socket
+
+    with socket.socket() as held:
+        with contextlib.suppress(OSError):  # already taken (by another cluster): just as good
+            held.bind(("0.0.0.0", 8787))
+            held.listen()
+        spec = _trivial_spec(tmp_path, 10.0, [{"value": 1}, {"value": 2}])
+        s = run(
+            spec, tmp_path / "s.sqlite", executor="dask", workers=1, progress=False, fn=trivial_task
+        )  # type: ignore[arg-type]
+    assert s.done == 2
+    assert not [str(w.message) for w in recwarn if "8787" in str(w.message)]
+    assert "8787" not in capsys.readouterr().err
+
+
 @pytest.mark.parametrize("executor", ["local", "dask"])
 def test_failed_and_overrunning_tasks_are_stored_and_the_sweep_goes_on(
     tmp_path: Path, executor: str

@@ -200,6 +200,10 @@ def dask_client(scheduler: str | None, workers: int) -> Any:
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
+            # without a dashboard the scheduler still serves its HTTP routes, on 8787 by
+            # default; another cluster there (a parallel test, a second sweep) made it warn on
+            # stderr. A free port of the loopback interface instead: no clash, nothing exposed
+            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
             silence_logs=logging.ERROR,
         )
         return Client(cluster)
