@@ -18,7 +18,7 @@ import pytest
 from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, highsutil, leafsolve, milp, routebb
-from searchopt.models.jointmodel import build_model
+from searchopt.models.jointmodel import ModelData, build_model
 from searchopt.models.seqflow import LeafFlow, _far_pairs
 
 from .test_models_exact import tiny
@@ -212,22 +212,33 @@ def test_dual_bounds_of_children_bound_their_lps(seed: int) -> None:
     assert rb._dual_bounds(ys[0], [(-1,) * n_ag])[0] == pytest.approx(b0, rel=1e-6, abs=1e-9)
 
 
-@pytest.mark.parametrize("seed", SLEW[:5])
-def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
-    """routebb's node LP under the flow, with the columns its route bounds force to 0 fixed
-    there (``_dead``), has the optimum of the same LP with the route bounds alone (a second
-    HiGHS object of the joint model, solved from scratch); and some columns are so fixed."""
+def _node_lp_reference(
+    seed: int,
+) -> tuple[ModelData, routebb.RouteBranching, highspy.Highs, list[list[int]]]:
+    """(model, route branching, a second HiGHS object of the joint model with the reward
+    objective, each agent's routes) for one tiny slew instance: node LPs against one solved
+    from scratch."""
     md = build_model(tiny(seed))
     rb = routebb.RouteBranching(md, Budget())
-    assert rb.flow
     rb.set_objective(md.c_reward)
     ref = highsutil.joint(md, False, Budget())
     ref.HandleUserInterrupt = False  # run() here, not through searchopt.interrupt
     ref.setOptionValue("threads", 0)  # (another test's plain Highs set up the scheduler)
     ref.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), md.c_reward)
-    n_ag = md.problem.n_agents
     la = md.leaf_agent
+    n_ag = md.problem.n_agents
     routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.fixed.zub > 0))] for a in range(n_ag)]
+    return md, rb, ref, routes
+
+
+@pytest.mark.parametrize("seed", SLEW[:5])
+def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
+    """routebb's node LP under the flow, with the columns its route bounds force to 0 fixed
+    there (``_dead``), has the optimum of the same LP with the route bounds alone (a second
+    HiGHS object of the joint model, solved from scratch); and some columns are so fixed."""
+    md, rb, ref, routes = _node_lp_reference(seed)
+    assert rb.flow
+    n_ag = md.problem.n_agents
     fixes = [tuple(r) for r in itertools.product(*routes)]
     fixes += [(j,) + (-1,) * (n_ag - 1) for j in routes[0]] + [(-1,) * n_ag]
     idx = np.arange(md.z0, md.y0, dtype=np.int32)
@@ -250,16 +261,8 @@ def test_columns_forced_to_zero_leave_node_lps_unchanged(seed: int) -> None:
 
 def _cutoff_stops(seed: int) -> int:
     """Node LPs of one tiny instance stopped at a cutoff (asserting each is valid)."""
-    md = build_model(tiny(seed))
-    rb = routebb.RouteBranching(md, Budget())
-    rb.set_objective(md.c_reward)
-    ref = highsutil.joint(md, False, Budget())
-    ref.HandleUserInterrupt = False  # run() here, not through searchopt.interrupt
-    ref.setOptionValue("threads", 0)  # (another test's plain Highs set up the scheduler)
-    ref.changeColsCost(md.n, np.arange(md.n, dtype=np.int32), md.c_reward)
+    md, rb, ref, routes = _node_lp_reference(seed)
     n_ag = md.problem.n_agents
-    la = md.leaf_agent
-    routes = [[int(j) for j in np.flatnonzero((la == a) & (rb.fixed.zub > 0))] for a in range(n_ag)]
     fixes = [(-1,) * n_ag] + [(j,) + (-1,) * (n_ag - 1) for j in routes[0]]
     fixes += [tuple(r) for r in itertools.product(*routes)]
     idx = np.arange(md.z0, md.y0, dtype=np.int32)
