@@ -25,13 +25,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from bench_decoupled_pieces import replan
 from bench_replan import draw_ms_cpu
 from record import machine, write
 
 from searchopt.config import load_scenario
 from searchopt.planners import _jit, _jit_for, _jit_plan, _jit_tasks, kernels
 from searchopt.planners.gbmps import plan_gbmps
-from searchopt.pruning import _LAST as graph_memo
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator
 from searchopt.world import snapshot
@@ -85,15 +85,7 @@ def floor_times(seeds: int, every: int = 6) -> dict[str, Any]:
         while not done:
             if k % every == 0:
                 for _ in range(3):
-                    graph_memo.clear()
-                    c0 = time.process_time()
-                    sim.world.regenerate_graph()
-                    c1 = time.process_time()
-                    pr = snapshot(sim.world, fixed=False)
-                    _ = pr.trees, pr.weights
-                    c2 = time.process_time()
-                    plan_gbmps(pr, "decoupled", None)
-                    c3 = time.process_time()
+                    graph, problem, plan = replan(sim)
                     # the same plan again on a fresh snapshot, its kernel calls recorded
                     pr2 = snapshot(sim.world, fixed=False)
                     CALLS.clear()
@@ -106,11 +98,11 @@ def floor_times(seeds: int, every: int = 6) -> dict[str, Any]:
                             setattr(m, n, f)
                     rows.append(
                         {
-                            "graph_ms_cpu": 1e3 * (c1 - c0),
-                            "problem_ms_cpu": 1e3 * (c2 - c1),
-                            "plan_ms_cpu": 1e3 * (c3 - c2),
-                            "total_ms_cpu": 1e3 * (c3 - c0),
-                            "draw_ms_cpu": draw_ms_cpu(pr.part_pos.shape),
+                            "graph_ms_cpu": 1e3 * graph,
+                            "problem_ms_cpu": 1e3 * problem,
+                            "plan_ms_cpu": 1e3 * plan,
+                            "total_ms_cpu": 1e3 * (graph + problem + plan),
+                            "draw_ms_cpu": draw_ms_cpu(pr2.part_pos.shape),
                             "kernel_calls": float(len(CALLS)),
                         }
                     )

@@ -53,6 +53,8 @@ def _record(owner: Any, name: str, label: str) -> None:
 
 
 def replan(sim: Simulator) -> tuple[float, float, float]:
+    """CPU s of one decoupled replan's stages as bench_replan.py times them: graph regeneration
+    (without the remembered G_k), snapshot with its trees and weights, plan_gbmps."""
     graph_memo.clear()
     c0 = time.process_time()
     sim.world.regenerate_graph()
@@ -68,9 +70,7 @@ def replan(sim: Simulator) -> tuple[float, float, float]:
 def plan_min() -> None:
     """Per stage (graph, problem, plan) the mean over snapshots of its least CPU time over 15
     repeats, each repeat doing the stage's whole work (no remembered G_k, problem caches
-    dropped)."""
-    from searchopt.looks import _INDEX
-
+    dropped: each snapshot is a new problem, and the caches are keyed by identity)."""
     sc = load_scenario(scenario_path("paper"))
     best: list[list[float]] = []
     for seed in range(2):
@@ -82,17 +82,7 @@ def plan_min() -> None:
             replan(sim)  # numba started, compiled loops loaded
             t = [np.inf] * 3
             for _ in range(15):
-                graph_memo.clear()
-                c0 = time.process_time()
-                sim.world.regenerate_graph()
-                c1 = time.process_time()
-                pr = snapshot(sim.world, fixed=False)
-                _ = pr.trees, pr.weights
-                c2 = time.process_time()
-                _INDEX.pop(pr, None)
-                plan_gbmps(pr, "decoupled", None)
-                c3 = time.process_time()
-                t = [min(a, b) for a, b in zip(t, (c1 - c0, c2 - c1, c3 - c2), strict=True)]
+                t = [min(a, b) for a, b in zip(t, replan(sim), strict=True)]
             best.append(t)
     g, p, q = 1e3 * np.mean(best, axis=0)
     print(
