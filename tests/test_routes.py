@@ -146,6 +146,20 @@ def test_compiled_route_tree_is_pythons(seed: int, horizon: int, step: float, tw
     _same_trees(*trees)
 
 
+def _random_polyline(
+    rng: np.random.Generator, n_max: int, decades: float, collapse: bool = False
+) -> np.ndarray:
+    # 1..n_max points at a scale of 10^-decades..10^decades inside the region, a repeated
+    # point in 30 % of them and, with collapse, all points the same in 10 %
+    n = int(rng.integers(1, n_max + 1))
+    p = rng.normal(0.0, 10.0 ** rng.uniform(-decades, decades), (n, 2)) + rng.uniform(0, 75, 2)
+    if n > 1 and rng.random() < 0.3:
+        p[rng.integers(1, n)] = p[rng.integers(0, n)]
+    if collapse and rng.random() < 0.1:
+        p[:] = p[0]
+    return p
+
+
 @pytest.mark.skipif(not jit.AVAILABLE, reason="numba is not installed")
 def test_compiled_along_is_numpys() -> None:
     # bit for bit against along(): random polylines at scales 1e-2..1e2, repeated points, a
@@ -153,12 +167,7 @@ def test_compiled_along_is_numpys() -> None:
     k = jit.compiled_routes()
     rng = np.random.default_rng(5)
     for _ in range(3000):
-        n = int(rng.integers(1, 5))
-        p = rng.normal(0.0, 10.0 ** rng.uniform(-2, 2), (n, 2)) + rng.uniform(0, 75, 2)
-        if n > 1 and rng.random() < 0.3:
-            p[rng.integers(1, n)] = p[rng.integers(0, n)]
-        if rng.random() < 0.1:
-            p[:] = p[0]
+        p = _random_polyline(rng, 4, 2, collapse=True)
         cum = polyline(p)[0]
         d = np.arange(int(rng.integers(0, 30))) * rng.uniform(0.05, 3.0)
         if rng.random() < 0.3:
@@ -215,10 +224,7 @@ def test_segment_lengths_and_polyline_are_numpys_norm_and_the_masked_table():
     # points masked out, on random polylines at scales 1e-3..1e3 with repeated points
     rng = np.random.default_rng(4)
     for _ in range(3000):
-        n = int(rng.integers(1, 8))
-        p = rng.normal(0.0, 10.0 ** rng.uniform(-3, 3), (n, 2)) + rng.uniform(0, 75, 2)
-        if n > 1 and rng.random() < 0.3:
-            p[rng.integers(1, n)] = p[rng.integers(0, n)]
+        p = _random_polyline(rng, 7, 3)
         seg = np.linalg.norm(np.diff(p, axis=0), axis=1)
         assert segment_lengths(p).tobytes() == seg.tobytes()
         cum, pts = polyline(p)
