@@ -294,3 +294,20 @@ def test_node_lp_stopped_at_a_cutoff_bounds_it() -> None:
     below the cutoff and at least that optimum; cutoffs above the optimum stop some LPs (the
     tiny LPs take a few iterations: not every instance's)."""
     assert sum(_cutoff_stops(seed) for seed in SLEW[:6]) > 0
+
+
+def test_integral_agents_branched_first_stay_exact(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Under the flow, a node branches first on an agent whose route its LP has integral
+    (routebb.INT_FIRST_FREE free agents or more; 1 here, so the rule runs on these tiny
+    instances): it does on some, and every one still ends at brute force's optimum."""
+    monkeypatch.setattr(routebb, "INT_FIRST_FREE", 1)
+    used = 0
+    for seed in SLEW:
+        pr = tiny(seed)
+        best = bruteforce.solve(pr)
+        res = milp.solve(pr, Budget(time_limit=60))
+        assert res.status == "optimal"
+        assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
+        assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
+        used += int(res.info["int_first"])  # type: ignore[call-overload]
+    assert used > 0

@@ -35,6 +35,11 @@ INT_TOL = 1e-6
 HEURISTIC_SHARE = 0.2
 SEQ_MIP_S = 5.0
 DEAD_ROUNDS = 20  # rounds of the forced-zero rule (:meth:`RouteBranching._dead`)
+# under the flow, a node with this many free agents or more branches first on an agent whose
+# route its LP has integral (:meth:`RouteBranching.solve`). Fitted: with two free agents the
+# fractional one's children are leaves already, and small-2a-h2-slew-rate's root would reach a
+# different leaf of the same LP bound (a tie) whose compact MIP takes 0.33 s instead of 0.14 s
+INT_FIRST_FREE = 3
 # (names the tests and benchmarks use)
 _matrix, _new_highs = matrix, new_highs
 
@@ -75,6 +80,7 @@ class RouteBranching:
             "mip_guess_failed": 0,
             "lp_cutoff": 0,
             "lp_resumed": 0,
+            "int_first": 0,
         }
         # route-fixed problems (leafsolve.py); under slew by the sequence flow (seqflow.py;
         # README "Sequence flow"): its LP prunes most leaves, its MIP closes at the root
@@ -267,8 +273,16 @@ class RouteBranching:
                     closed = max(closed, bnd)
                     timed_out = timed_out or bnd > inc + tol(bnd)
                     continue
-            # branch on the free agent whose route is the most fractional
-            a = min(free, key=lambda a: (float(np.max(z[la == a])), a))
+            # branch on the free agent whose route is the most fractional; under the flow, with
+            # INT_FIRST_FREE free agents or more, first on one whose route is integral in this
+            # LP: its child on that route has this LP, the dual bounds close most of its
+            # siblings, and the choice is made once here instead of again below every route
+            # of the fractional agents (paper-4a-h3-slew-rate: 79 -> 48 node LPs; exact-tried.md,
+            # tenth session)
+            once = self.flow and len(free) >= INT_FIRST_FREE
+            zm = {a: float(np.max(z[la == a])) for a in free}
+            a = min(free, key=lambda a: (not (once and zm[a] >= 1 - INT_TOL), zm[a], a))
+            self.stats["int_first"] += int(once and zm[a] >= 1 - INT_TOL)
             js = [int(j) for j in np.flatnonzero(la == a) if self.fixed.zub[j] > 0]
             kids = []
             for j in js:
