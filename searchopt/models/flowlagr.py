@@ -21,8 +21,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import scipy.sparse as sp
 
-from .seqflow import FLOW, LeafFlow
+from .seqflow import FLOW, J7, LeafFlow
 
 Array = np.ndarray
 ROUNDS, STEPS, THETA = 5, 100, 1.5  # fixing rounds, subgradient steps each, Polyak factor
@@ -94,6 +95,18 @@ class FlowLagrangian:
                 self.groups.append((int(a0), int(a1), st, self.head[a0 + st]))
         self.xmask = self.xh >= 0
         self.dead = np.zeros(len(self.tail), bool)  # arcs fixed at 0 (:meth:`fix`)
+        # the arc weights d_f + d_x(head) as one product (sparse, columns in order: the same
+        # doubles, x + f = f + x); A' without the long-gap J7 rows, whose multipliers stay 0
+        # on the slew leaves (0 of 4.8 million over a solve of paper-4a-h3-slew-rate): their
+        # terms add +-0 (exact-tried.md, tenth session)
+        m, ar = len(self.tail), np.arange(len(self.tail))
+        xa = np.flatnonzero(self.xmask)
+        self.arcs = sp.csr_matrix(
+            (np.ones(m + len(xa)), (np.r_[ar, xa], np.r_[self.var, self.xh[xa]])), shape=(m, lf.n)
+        )
+        self.arcs.sort_indices()
+        self.j7 = lf.kinds[coup] == J7
+        self.at_o = a[~self.j7].T.tocsr()
 
     def multipliers(self, known: tuple[Array, Array] | None) -> Array:
         """Start multipliers: those of the rows of the same key in ``known`` = (sorted keys,
@@ -110,8 +123,8 @@ class FlowLagrangian:
     def weights(self, cost: Array, y: Array) -> tuple[Array, Array]:
         """(reduced costs d = c - A_R'y of the leaf's columns, arc weights d_f + d_x(head);
         the arcs fixed at 0 (``self.dead``) -inf)."""
-        d = cost - self.at @ y
-        w = d[self.var] + np.where(self.xmask, d[np.maximum(self.xh, 0)], 0.0)
+        d = cost - (self.at @ y if y[self.j7].any() else self.at_o @ y[~self.j7])
+        w = self.arcs @ d
         w[self.dead] = -math.inf
         return d, w
 
