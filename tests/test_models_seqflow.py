@@ -311,3 +311,28 @@ def test_integral_agents_branched_first_stay_exact(monkeypatch: pytest.MonkeyPat
         assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
         used += int(res.info["int_first"])  # type: ignore[call-overload]
     assert used > 0
+
+
+@pytest.mark.parametrize("seed", SLEW[:5])
+def test_first_lp_from_the_start_stays_exact(seed: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The first node LP starts from the warm start's values (routebb.START_LP_AGENTS agents or
+    more; 1 here): the same root LP optimum as from scratch, and brute force's optimum at the
+    end."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr)
+    lp = routebb.RouteBranching._lp
+    roots: list[float] = []
+
+    def first(self: routebb.RouteBranching, *a: object, **k: object) -> tuple[float, object]:
+        out = lp(self, *a, **k)  # type: ignore[arg-type]
+        if self.stats["lps"] == 1:
+            roots.append(out[0])
+        return out
+
+    monkeypatch.setattr(routebb.RouteBranching, "_lp", first)
+    for agents in (99, 1):
+        monkeypatch.setattr(routebb, "START_LP_AGENTS", agents)
+        res = milp.solve(pr, Budget(time_limit=60))
+        assert res.status == "optimal"
+        assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
+    assert len(roots) == 2 and roots[1] == pytest.approx(roots[0], rel=1e-9, abs=1e-12)

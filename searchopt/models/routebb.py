@@ -40,6 +40,11 @@ DEAD_ROUNDS = 20  # rounds of the forced-zero rule (:meth:`RouteBranching._dead`
 # fractional one's children are leaves already, and small-2a-h2-slew-rate's root would reach a
 # different leaf of the same LP bound (a tie) whose compact MIP takes 0.33 s instead of 0.14 s
 INT_FIRST_FREE = 3
+# the first node LP starts from the start's values with this many agents or more
+# (:meth:`RouteBranching.solve`). Fitted: small-2a-h2-slew-rate's root LP (2 agents, 0.02 s)
+# gains nothing and its vertex moves to a leaf of the same bound (a tie) whose compact MIP
+# takes 0.33 s instead of 0.14 s; paper-4a-h3-rate's 50 nodes are unchanged
+START_LP_AGENTS = 3
 # (names the tests and benchmarks use)
 _matrix, _new_highs = matrix, new_highs
 
@@ -130,6 +135,14 @@ class RouteBranching:
         inc, best = -math.inf, None
         if start is not None and self._feasible(start):
             inc, best = float(self.c @ start), start.copy()
+            if self.stats["lps"] == 0 and md.problem.n_agents >= START_LP_AGENTS:
+                # the first LP starts from the start's values (HiGHS finds a basis from
+                # them): paper-4a-h3-slew-rate's root 7 364 -> 3 862 primal simplex
+                # iterations, 1.0 -> 0.46 s (exact-tried.md, tenth session)
+                sol = highspy.HighsSolution()
+                sol.col_value = start.astype(float).tolist()
+                sol.value_valid = True
+                self.lp.setSolution(sol)
         closed = -math.inf  # largest bound of a node pruned within the tolerance
         # route combinations already solved as MIPs -> their proven bound (a heuristic MIP may
         # have stopped at its share of the time: the leaf is solved again if it stays open)
