@@ -19,7 +19,7 @@ from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.models import bruteforce, highsutil, leafsolve, milp, routebb
 from searchopt.models.jointmodel import ModelData, build_model
-from searchopt.models.seqflow import LeafFlow, _far_pairs
+from searchopt.models.seqflow import FarPair, LeafFlow, RouteArcs, _far_pairs
 
 from .test_models_exact import tiny
 from .test_models_seqbound import SLEW, leaf_optima
@@ -336,3 +336,24 @@ def test_first_lp_from_the_start_stays_exact(seed: int, monkeypatch: pytest.Monk
         assert res.status == "optimal"
         assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
     assert len(roots) == 2 and roots[1] == pytest.approx(roots[0], rel=1e-9, abs=1e-12)
+
+
+@pytest.mark.parametrize("seed", SLEW[:4])
+def test_leaf_flows_from_shared_route_pieces_are_the_same(seed: int) -> None:
+    """LeafFlow with the route pieces of one solve shared (route branching's cache) builds the
+    same rows, row kinds and keys and path arrays as from scratch, leaf after leaf."""
+    pr = tiny(seed)
+    md = build_model(pr)
+    la = md.leaf_agent
+    routes = [np.flatnonzero((la == a) & (md.ub[md.z0 : md.y0] > 0)) for a in range(pr.n_agents)]
+    cache: dict[int, tuple[RouteArcs, list[FarPair]]] = {}
+    for combo in itertools.product(*routes):
+        combo = tuple(int(j) for j in combo)
+        a, b = LeafFlow(md, combo, cache), LeafFlow(md, combo)
+        assert a.n == b.n and len(a.rows) == len(b.rows)
+        for r, s in zip(a.rows, b.rows, strict=True):
+            assert np.array_equal(r[0], s[0]) and np.array_equal(r[1], s[1]) and r[2:] == s[2:]
+        assert np.array_equal(a.kinds, b.kinds) and np.array_equal(a.keys, b.keys)
+        for p, q in zip(a.paths, b.paths, strict=True):
+            assert all(np.array_equal(u, v) for u, v in zip(p, q, strict=True))
+    assert len(cache) > 0

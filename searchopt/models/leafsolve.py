@@ -23,7 +23,7 @@ from ..budget import Budget, gap_tolerance
 from .flowlagr import FlowLagrangian, coupling_duals
 from .highsutil import configured, joint, limit, matrix, option, pass_model, run
 from .jointmodel import ModelData, X, Z
-from .seqflow import FLOW, LeafFlow
+from .seqflow import FLOW, FarPair, LeafFlow, RouteArcs
 
 Array = np.ndarray
 # the compact route-fixed MIP runs first for this long (s): small ones close in it (0.1 s on
@@ -74,6 +74,7 @@ class RouteFixed:
         # start multipliers of the Lagrangian fixing at their siblings (flowlagr.py)
         self.duals: dict[tuple[int, ...], tuple[Array, Array]] = {}
         self.flow_mip_run = False  # the first flow MIP runs at once (:meth:`leaf_bound`)
+        self.routes: dict[int, tuple[RouteArcs, list[FarPair]]] = {}  # (LeafFlow's cache)
 
     def set_objective(self, c: Array) -> None:
         self.c = c
@@ -217,7 +218,7 @@ class RouteFixed:
         fixing (:meth:`FlowLagrangian.fix`) first: its bound may prune the leaf with no LP,
         else the LP runs with the arcs it fixed at 0 (a fifth to a half of the columns left
         on paper-4a-h3-slew-rate), and the bound is max(inc, that LP)."""
-        lf = LeafFlow(self.md, combo)
+        lf = LeafFlow(self.md, combo, self.routes)
         cost, const = lf.cost(self.c)
         ub, floor = np.ones(lf.n), -math.inf
         if self.duals and math.isfinite(inc):

@@ -55,7 +55,11 @@ def group_cover(md: ModelData) -> tuple[sp.csr_matrix, list[int]]:
     return gc, [j for _, j in gs]
 
 
-def _route_arcs(md: ModelData, leaf: int) -> tuple[Array, Array, Array, int, int, int]:
+RouteArcs = tuple[Array, Array, Array, int, int, int]
+FarPair = tuple[int, int, Array]
+
+
+def _route_arcs(md: ModelData, leaf: int) -> RouteArcs:
     """(tail, head, task candidates, n_tasks, source, sink) of one route's DAG; nodes are
     tasks 0..n-1 (their candidates in the third array), hubs n..n+L-1, source, sink."""
     pr, lt = md.problem, md.lt
@@ -102,7 +106,7 @@ def _route_arcs(md: ModelData, leaf: int) -> tuple[Array, Array, Array, int, int
     return np.concatenate(tails), np.concatenate(heads), flat, n, src, snk
 
 
-def _far_pairs(md: ModelData, leaf: int) -> list[tuple[int, int, Array]]:
+def _far_pairs(md: ModelData, leaf: int) -> list[FarPair]:
     """Pairs (k, c) of the route's candidates more than EXPLICIT periods apart that the slew
     forbids as consecutive tasks, with the candidates of the slots between them (J7)."""
     pr, lt = md.problem, md.lt
@@ -130,11 +134,24 @@ class LeafFlow:
     J2-J3 and the slew rows J7 of gaps up to EXPLICIT are implied by the flow (arcs only where
     the slew allows, forward in time); the longer-gap J7 rows are kept (:func:`_far_pairs`)."""
 
-    def __init__(self, md: ModelData, combo: tuple[int, ...]) -> None:
+    def __init__(
+        self,
+        md: ModelData,
+        combo: tuple[int, ...],
+        cache: dict[int, tuple[RouteArcs, list[FarPair]]] | None = None,
+    ) -> None:
+        """``cache``: leaf -> (:func:`_route_arcs`, :func:`_far_pairs`) of its route, shared by
+        the leaves of one solve (they differ in one or two routes: paper-4a-h3-slew-rate's ten
+        flow leaves have seven routes in all; 0.28 of 1.05 s to build them)."""
         self.md, self.combo = md, combo
+        if cache is None:
+            cache = {}
+        for lf in combo:
+            if lf not in cache:
+                cache[lf] = (_route_arcs(md, lf), _far_pairs(md, lf))
         gc, u1 = group_cover(md)
         k_of = {j: k for _, _, j, k in md.groups if j >= 0}
-        routes = [_route_arcs(md, lf) for lf in combo]
+        routes = [cache[lf][0] for lf in combo]
         cands = np.unique(np.concatenate([np.zeros(0, int), *(r[2] for r in routes)]))
         self.cands = cands
         pos = np.full(md.lt.n_cands, -1)
@@ -215,7 +232,7 @@ class LeafFlow:
             keys.append(int(u1[g]))
         nc = md.lt.n_cands
         for lf in combo:  # J7 beyond EXPLICIT periods: x_k + x_c - tasks between <= 1
-            for k, c, mid in _far_pairs(md, lf):
+            for k, c, mid in cache[lf][1]:
                 m = pos[mid]
                 coef = -np.ones(len(m) + 2)
                 coef[:2] = 1.0
