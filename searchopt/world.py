@@ -226,8 +226,9 @@ def snapshot(
     (1, [1], True)
 
     With ``fixed`` the other agents' remaining looks are fixed tasks (eq 15). Particles are
-    predicted over the horizon by one draw from ``rng``; by default a copy of the world's plan
-    stream, so the world is left as it was (the simulator passes the stream itself). The route
+    predicted over the horizon by one draw from ``rng``; by default the draw the world's plan
+    stream would give next, the stream left as it was (the simulator passes the stream itself,
+    to be consumed). The route
     trees are built once, first, because they fix how many epochs must be predicted. ``meta``
     is recorded in the problem (and its JSON) as it is.
     """
@@ -241,8 +242,9 @@ def snapshot(
     step = sc.uav.speed_km_s * world.sensor.period
     trees = build_trees(world.graph, states, sc.planner.horizon, step)
     n_ep = max(required_epochs(trees), int(fe.max()) + 1 if len(fe) else 0)
-    draw = _copy_stream(world.streams.plan) if rng is None else rng
     b = world.belief
+    offsets = np.arange(n_ep) * world.sensor.period
+    pos = _predict_pure(b, offsets, world.streams.plan) if rng is None else b.predict(offsets, rng)
     return HorizonProblem(
         grid=b.grid,
         sensor=world.sensor,
@@ -253,7 +255,7 @@ def snapshot(
         agents=states,
         cell_w=b.w_grid.copy(),
         part_w=b.w_part.copy(),
-        part_pos=b.predict(np.arange(n_ep) * world.sensor.period, draw),
+        part_pos=pos,
         part_track=b.track.copy(),
         fixed_epoch=fe,
         fixed_aim=fa,
@@ -273,6 +275,25 @@ def snapshot(
 
 
 _BIT_GENERATORS = (np.random.PCG64, np.random.PCG64DXSM, np.random.MT19937, np.random.Philox)
+
+
+def _predict_pure(belief: Belief, offsets: Array, rng: np.random.Generator) -> Array:
+    """``belief.predict`` on the draws ``rng`` would give next, ``rng`` left as it was.
+
+    A numpy bit generator draws itself and has its state put back (state dicts, a few us),
+    rather than a copy drawing: a fresh generator costs its seeding and, in the compiled walk,
+    numba's unboxing of a new bit generator (about 45 us in all per snapshot). The world is
+    not shared between threads, so nothing else draws from it meanwhile. Other bit
+    generators are deep-copied (:func:`_copy_stream`).
+    """
+    bg = rng.bit_generator
+    if type(bg) not in _BIT_GENERATORS:
+        return belief.predict(offsets, _copy_stream(rng))
+    state = bg.state
+    try:
+        return belief.predict(offsets, rng)
+    finally:
+        bg.state = state
 
 
 def _copy_stream(rng: np.random.Generator) -> np.random.Generator:

@@ -155,6 +155,27 @@ def test_stream_copy_draws_what_the_stream_would(kind):
     )
 
 
+@pytest.mark.parametrize("kind", ["PCG64", "MT19937", "Philox", "SFC64"])
+def test_snapshot_draws_what_the_stream_would_and_puts_it_back(small, kind):
+    """The default draw of a snapshot (the stream's own, its state put back; SFC64 a copy's)."""
+    sim = Simulator(small, seed=4)
+    sim.step()
+    rng = np.random.Generator(getattr(np.random, kind)(5))
+    rng.standard_normal(3)
+    rng.random()  # PCG64 keeps a spare 32-bit word: it must be put back too
+    rng.integers(0, 2**31, dtype=np.uint32)
+    sim.world.streams.plan = rng
+    ref = copy.deepcopy(rng)
+    a = snapshot(sim.world)
+    b = snapshot(sim.world, rng=copy.deepcopy(ref))
+    assert a.part_pos.tobytes() == b.part_pos.tobytes()
+    assert rng.standard_normal(20).tobytes() == ref.standard_normal(20).tobytes()
+    assert (
+        rng.integers(0, 2**31, 9, dtype=np.uint32).tolist()
+        == ref.integers(0, 2**31, 9, dtype=np.uint32).tolist()
+    )
+
+
 def test_dumping_instances_mid_run_leaves_the_run_identical(small):
     calls = [0, 2, 5]
     got = planning_instances(small, calls, seed=6)
