@@ -65,7 +65,7 @@ def flown_segments(
     """The distinct flown segments (end points x0, y0, x1, y1) of all route-tree nodes of all
     agents, the (global node id, segment) pairs, and each agent's first global node id (the
     last entry: the node count). Node 0 of an agent flies its committed stretch."""
-    pos = pr.graph.positions.tolist()  # the same floats as pos[v].tolist(), listed once
+    pos = pr.graph.xy  # the same floats as positions[v].tolist(), listed once per base graph
     seg_id: dict[tuple[float, ...], int] = {}  # segment end points -> segment
     occ: list[tuple[int, int]] = []  # (global node id, segment) of every flown segment
     first = [0]  # global id of each agent's node 0
