@@ -13,6 +13,7 @@ The root (the committed stretch) stays in Python. tests/test_routes.py compares 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numba
 import numpy as np
@@ -187,3 +188,63 @@ def tree(
         node_i[i, 3], node_i[i, 4], node_i[i, 5] = ep_first[i], ep_count[i], row[i]
         node_f[i, 0], node_f[i, 1] = start_km[i], end_km[i]
     return paths, chains, node_i, node_f, uav, k_flat, rows, cut
+
+
+@numba.njit(cache=True)
+def tree_rows(
+    indptr: Array,
+    indices: Array,
+    km: Array,
+    xy: Array,
+    root: int,
+    prev: int,
+    horizon: int,
+    step: float,
+    lc: float,
+    pts: Array,
+    ep0: Array,
+) -> tuple[Any, ...]:
+    """:func:`tree` and :func:`along` of the committed stretch ``pts`` at the root's epochs
+    ``ep0``, with what ``routes._compiled_tree`` made of them in numpy: the same arrays in one
+    call (the numpy glue was most of a tree's time).
+
+    Returns (paths, chains, node_i, node_f as :func:`tree`; every node's positions, root
+    first; the routes' CSR cut, epochs, positions and lengths (``RouteRows``); each node's
+    last edge (u, v), row 0 (-1, -1); the tree's epoch count).
+    """
+    n0 = len(ep0)
+    paths, chains, node_i, node_f, flat, k_flat, rows, cut = tree(
+        indptr, indices, km, xy, root, prev, horizon, step, lc, n0
+    )
+    d0 = np.empty(n0)
+    for i in range(n0):
+        d0[i] = ep0[i] * step  # numpy's int64 * float: the int as a double, times step
+    uav_root = along(pts, d0)
+    n_nodes = len(node_i)
+    uav_nodes = np.empty((n0 + len(flat), 2))
+    k_nodes = np.empty(n0 + len(flat), np.int64)
+    for i in range(n0):
+        uav_nodes[i, 0], uav_nodes[i, 1], k_nodes[i] = uav_root[i, 0], uav_root[i, 1], ep0[i]
+    for i in range(len(flat)):
+        uav_nodes[n0 + i, 0], uav_nodes[n0 + i, 1] = flat[i, 0], flat[i, 1]
+        k_nodes[n0 + i] = k_flat[i]
+    r_epochs = np.empty(len(rows), np.int64)
+    r_uav = np.empty((len(rows), 2))
+    for t in range(len(rows)):
+        r_epochs[t] = k_nodes[rows[t]]
+        r_uav[t, 0], r_uav[t, 1] = uav_nodes[rows[t], 0], uav_nodes[rows[t], 1]
+    n_paths = len(paths)
+    r_km = np.empty(n_paths)
+    for p in range(n_paths):
+        last = chains[p, -1]
+        r_km[p] = lc if last == 0 else node_f[last - 1, 1]
+    edges = np.full((n_nodes + 1, 2), -1, np.int64)
+    for i in range(n_nodes):
+        p, j = node_i[i, 1], node_i[i, 2]
+        edges[i + 1, 0], edges[i + 1, 1] = paths[p, j - 1], paths[p, j]
+    n_ep = 0
+    if n_paths:
+        for i in range(len(k_nodes)):
+            if k_nodes[i] + 1 > n_ep:
+                n_ep = k_nodes[i] + 1
+    return paths, chains, node_i, node_f, uav_nodes, cut, r_epochs, r_uav, r_km, edges, n_ep

@@ -336,26 +336,28 @@ def _compiled_tree(
     ep0: tuple[int, ...],
 ) -> RouteTree:
     """:func:`route_tree` by the compiled loops (searchopt._jit_routes: ``along`` on the
-    committed stretch, ``tree`` below it): the same paths, node numbering, epochs, arc
-    lengths and positions."""
+    committed stretch, ``tree`` below it, and the routes' rows, in one ``tree_rows`` call):
+    the same paths, node numbering, epochs, arc lengths and positions."""
     prev = agent.committed[-2] if len(agent.committed) > 1 else agent.previous
     indptr, indices = graph._csr
     n0 = len(ep0)
-    paths, chains, node_i, node_f, flat, k_flat, rows, cut = jit.compiled_routes().tree(
-        indptr,
-        indices,
-        _adjacency_km(graph),
-        graph.positions,
-        agent.committed[-1],
-        -1 if prev is None else prev,
-        horizon,
-        step,
-        lc,
-        n0,
+    k0 = np.array(ep0, np.int64)
+    paths, chains, node_i, node_f, uav_nodes, cut, eps, uav, km, edges, n_ep = (
+        jit.compiled_routes().tree_rows(
+            indptr,
+            indices,
+            _adjacency_km(graph),
+            graph.positions,
+            agent.committed[-1],
+            -1 if prev is None else prev,
+            horizon,
+            step,
+            lc,
+            np.array(pts, float),
+            k0,
+        )
     )
-    root = jit.compiled_routes().along(np.array(pts, float), np.asarray(ep0) * step)
-    uav_nodes = _frozen(np.concatenate([root, flat]))  # its slices are read-only too
-    k_nodes = np.concatenate([np.asarray(ep0, dtype=int), k_flat])
+    _frozen(uav_nodes)  # its slices are read-only too
 
     def make_nodes() -> tuple[RouteNode, ...]:
         pl = paths.tolist()
@@ -366,20 +368,7 @@ def _compiled_tree(
             nodes.append(RouteNode(par, pre, tuple(range(f, f + c)), s, e, uav_nodes[at : at + c]))
         return tuple(nodes)
 
-    ends = np.concatenate([[lc], node_f[:, 1]])
-    edges = np.full((len(node_i) + 1, 2), -1, np.int64)
-    edges[1:, 0] = paths[node_i[:, 1], node_i[:, 2] - 1]
-    edges[1:, 1] = paths[node_i[:, 1], node_i[:, 2]]
-    by_route = RouteRows(
-        cut,
-        _frozen(k_nodes[rows]),
-        _frozen(uav_nodes[rows]),
-        ends[chains[:, -1]],
-        chains,
-        paths,
-        edges,
-    )
-    n_ep = int(k_nodes.max()) + 1 if len(k_nodes) and len(paths) else 0
+    by_route = RouteRows(cut, _frozen(eps), _frozen(uav), km, chains, paths, edges)
     return RouteTree(graph, agent, horizon, step, lc, n_ep, lambda: by_route, make_nodes)
 
 
