@@ -46,7 +46,7 @@ def _for_join(pr: HorizonProblem) -> tuple[tuple[Array, ...], ...]:
     parts = [np.zeros(0, int)] * len(keys)
     live = np.flatnonzero(pr.part_w > 0)
     if len(live) and pr.n_epochs:
-        x0 = pr.part_pos[0, live]
+        x0 = pr.part_pos[0].take(live, axis=0)  # the rows, faster than fancy indexing
         seg, sa, sb, lo, hi = _pieces(np.array(keys, float).reshape(-1, 4), pr.sensor.r_for)
         pi, jj = _box_points(pr, x0, lo, hi)
         near = _near_pieces(pi, x0[jj], sa, sb, pr.sensor.r_for)

@@ -66,7 +66,8 @@ def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
     live = np.flatnonzero(pr.part_w > 0)
     if not pr.n_epochs:
         live = live[:0]
-    x0 = pr.part_pos[0, live] if pr.n_epochs else np.zeros((0, 2))
+    # take: the same rows, without numpy's slow fancy indexing of (n, 2) rows (~20x here)
+    x0 = pr.part_pos[0].take(live, axis=0) if pr.n_epochs else np.zeros((0, 2))
     r = pr.sensor.r_for
     part_ptr, part_el = kernels.compiled_for().segment_particles(
         np.array(keys, float).reshape(-1, 4),
