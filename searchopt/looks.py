@@ -178,12 +178,13 @@ def _particle_pairs(
     box = np.array([pr.grid.width, pr.grid.height])
 
     def make() -> tuple[BinIndex, bool]:
-        lo, hi = pr.part_pos.min(0)[live], pr.part_pos.max(0)[live]  # (reduce the C-order array)
+        # reduce the C-order array; take the rows (numpy's fancy indexing of (n, 2) rows is slow)
+        lo, hi = pr.part_pos.min(0).take(live, axis=0), pr.part_pos.max(0).take(live, axis=0)
         reach = float(np.sqrt((((hi - lo) / 2) ** 2).sum(1).max()))
         if reach <= radius:
             grown = radius + reach + 2 * TOL
             return BinIndex((lo + hi) / 2, np.zeros(len(live), int), grown, np.zeros(2), box), True
-        pos = np.ascontiguousarray(pr.part_pos[:, live]).reshape(-1, 2)
+        pos = pr.part_pos.take(live, axis=1).reshape(-1, 2)
         grp = np.repeat(np.arange(pr.n_epochs), len(live))
         return BinIndex(pos, grp, radius, np.zeros(2), box), False
 
