@@ -105,7 +105,15 @@ def greedy(
     """Chronological greedy without a slew limit (``schedule.greedy_slots``): per epoch the
     best task if its reward is positive. The candidates of epoch k are lo[k]..hi[k]-1; miss
     is 1 - pd."""
-    u = u0.copy()
+    return greedy_into(lo, hi, cov_ptr, cov_el, pd, miss, u0.copy())
+
+
+@_compiled
+def greedy_into(
+    lo: Array, hi: Array, cov_ptr: Array, cov_el: Array, pd: Array, miss: Array, u: Array
+) -> Array:
+    """:func:`greedy` on u itself: u ends as the mass after (12) of the choice, each task in
+    epoch order (what :func:`improve` starts from)."""
     choice = np.full(len(lo), -1, np.int64)
     for k in range(len(lo)):
         best, bg = -1, -np.inf
@@ -134,9 +142,28 @@ def improve(
     """Coordinate ascent over the epochs of one route without a slew limit
     (``schedule.improve``): re-choose each epoch's task given all the others, up to
     ``max_passes`` sweeps or until a sweep changes nothing."""
-    choice = start.copy()
     u = u0.copy()
-    apply_all(u, choice, cov_ptr, cov_el, miss)
+    apply_all(u, start, cov_ptr, cov_el, miss)
+    return improve_from(lo, hi, cov_ptr, cov_el, pd, miss, start, u0, u, max_passes)
+
+
+@_compiled
+def improve_from(
+    lo: Array,
+    hi: Array,
+    cov_ptr: Array,
+    cov_el: Array,
+    pd: Array,
+    miss: Array,
+    start: Array,
+    u0: Array,
+    u: Array,
+    max_passes: int,
+) -> Array:
+    """:func:`improve` from u = u0 after (12) of ``start`` in epoch order, as
+    :func:`greedy_into` leaves it (the same products in the same order as improve's own
+    apply_all, so the same doubles); u is changed."""
+    choice = start.copy()
     for _ in range(max_passes):
         changed = False
         for k in range(len(lo)):

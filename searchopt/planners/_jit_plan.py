@@ -23,7 +23,7 @@ from typing import Any
 import numba
 import numpy as np
 
-from ._jit import apply_all, greedy, improve, route_rewards
+from ._jit import apply_all, greedy_into, improve_from, route_rewards
 from ._jit_tasks import path_tasks
 
 Array = np.ndarray
@@ -128,8 +128,9 @@ def agent_step(
     pd = np.full(n_c, p)
     miss = 1.0 - pd
     lo, hi = slot_ptr[:-1], slot_ptr[1:]
-    start = greedy(lo, hi, cov_ptr, cov_el, pd, miss, u)
-    choice = improve(lo, hi, cov_ptr, cov_el, pd, miss, start, u, 4)
+    v = u.copy()  # greedy's mass after its choice is where the ascent starts
+    start = greedy_into(lo, hi, cov_ptr, cov_el, pd, miss, v)
+    choice = improve_from(lo, hi, cov_ptr, cov_el, pd, miss, start, u, v, 4)
     apply_all(u, choice, cov_ptr, cov_el, miss)
     return r, False, slot_ptr, aims, cov_ptr, cov_el, choice
 
