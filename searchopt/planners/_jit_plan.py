@@ -92,7 +92,7 @@ def agent_step(
     live: Array,
     w: Array,
     box: Array,
-) -> tuple[int, bool, Array, Array, Array, Array, Array]:
+) -> tuple[int, bool, Array, Array]:
     """Route, tasks and schedule of one agent on the mass u (updated in place by eq 12).
 
     node_ptr, node_seg: the segments of the agent's nodes, chains its routes' nodes (rows of
@@ -102,9 +102,10 @@ def agent_step(
     the flight times; cut, epochs, uav: the routes' slots (``RouteTree.rows``); then
     ``path_tasks``' per-problem arguments (``pathtasks._per_problem``), p the constant P_D.
 
-    Returns (route, one_each, slot_ptr, aims, cov_ptr, cov_el, choice). ``one_each``: every
-    task covers one element, so the exact assignment applies (``schedule.assignment_applies``):
-    then nothing is scheduled or updated here and the caller schedules the route (choice empty).
+    Returns (route, one_each, aims, choice): only what the caller reads (numba boxes each
+    returned array at about 1 us). ``one_each``: every task covers one element, so the exact
+    assignment applies (``schedule.assignment_applies``): then nothing is scheduled or updated
+    here and the caller schedules the route (choice empty).
     """
     route_ptr, route_seg = _route_segments(node_ptr, node_seg, chains, own)
     scores = route_rewards(route_ptr, route_seg, cell_ptr, cell_el, part_ptr, part_el, u, p)
@@ -124,7 +125,7 @@ def agent_step(
     for c in range(n_c):
         one_each = one_each and cov_ptr[c + 1] - cov_ptr[c] == 1
     if one_each:
-        return r, True, slot_ptr, aims, cov_ptr, cov_el, np.zeros(0, np.int64)
+        return r, True, aims, np.zeros(0, np.int64)
     pd = np.full(n_c, p)
     miss = 1.0 - pd
     lo, hi = slot_ptr[:-1], slot_ptr[1:]
@@ -132,7 +133,7 @@ def agent_step(
     start = greedy_into(lo, hi, cov_ptr, cov_el, pd, miss, v)
     choice = improve_from(lo, hi, cov_ptr, cov_el, pd, miss, start, u, v, 4)
     apply_all(u, choice, cov_ptr, cov_el, miss)
-    return r, False, slot_ptr, aims, cov_ptr, cov_el, choice
+    return r, False, aims, choice
 
 
 def _drop_stale(kernels: tuple[Any, ...]) -> None:

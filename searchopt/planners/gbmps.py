@@ -262,7 +262,7 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
         rows = tree.rows
         km0 = tree.committed_km if own else 0.0
         nodes = node_ptr[first[a] : first[a + 1] + 1]
-        r, one_each, _, aims, _, _, choice = step(
+        r, one_each, aims, choice = step(
             nodes,
             node_seg,
             rows.chains,
