@@ -217,7 +217,10 @@ def route_tree(graph: Graph, agent: AgentState, horizon: int, step: float) -> Ro
     node and per route were most of the time.
     """
     pts = [np.asarray(agent.position, float)] + [graph.positions[v] for v in agent.committed]
-    lc = float(sum(np.linalg.norm(q - p) for p, q in zip(pts[:-1], pts[1:], strict=True)))
+    lc = 0.0
+    for p, q in zip(pts[:-1], pts[1:], strict=True):
+        d = q - p
+        lc += math.sqrt(d.dot(d))  # np.linalg.norm of a vector: sqrt(d.dot(d)), the same ddot
     ep0 = _epochs_in(0.0, lc, step)
     if step > 0 and jit.started():
         return _compiled_tree(graph, agent, horizon, step, pts, lc, ep0)
