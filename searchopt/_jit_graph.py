@@ -9,7 +9,9 @@
   shortest pair (ties: the first in pair order), Prim's tree on those from component 0 (ties:
   the lowest component), kept only when it is the one minimum spanning tree by more than the
   margin and its tied pairs are Gabriel, the same comparisons on the same doubles (np.hypot
-  and numba's math.hypot are both the C library's hypot).
+  and numba's math.hypot are both the C library's hypot);
+* :func:`order_free`: ``pruning._order_free``, the test that a vertex mass the bound cannot
+  decide is vertex_mass's bit for bit (its terms all one float of one kind).
 
 tests/test_graph_kernels.py compares each with the numpy code.
 """
@@ -217,3 +219,42 @@ def survivors(
         key = tree_key[step]
         extra[step, 0], extra[step, 1] = best_i[key], best_j[key]
     return sub, ncomp, extra, 1
+
+
+@numba.njit(cache=True)
+def _fold_min_max(lo: Array, hi: Array, k: int, x: float) -> None:
+    """lo[k], hi[k] = np.minimum(lo[k], x), np.maximum(hi[k], x): a NaN on either side wins."""
+    if lo[k] == lo[k] and (x < lo[k] or x != x):
+        lo[k] = x
+    if hi[k] == hi[k] and (x > hi[k] or x != x):
+        hi[k] = x
+
+
+@numba.njit(cache=True)
+def order_free(
+    indptr: Array, indices: Array, cell_w: Array, vi: Array, pw: Array, u: Array, n_rows: int
+) -> bool:
+    """``pruning._order_free``: whether each vertex u[k] (a row of the CSR indptr / indices of
+    its cells; its particles' weights pw[t] where vi[t] == u[k]) has non-zero terms that are
+    all the same float and all cells' or all particles' (no term at all: False, as there)."""
+    m = len(u)
+    local = np.full(n_rows, -1, np.int64)
+    for k in range(m):
+        local[u[k]] = k
+    lo, hi = np.full(m, np.inf), np.full(m, -np.inf)
+    n_cells, n_parts = np.zeros(m, np.int64), np.zeros(m, np.int64)
+    for k in range(m):
+        for t in range(indptr[u[k]], indptr[u[k] + 1]):
+            x = cell_w[indices[t]]
+            if x != 0:
+                _fold_min_max(lo, hi, k, x)
+                n_cells[k] += 1
+    for t in range(len(vi)):
+        k = local[vi[t]]
+        if k >= 0 and pw[t] != 0:
+            _fold_min_max(lo, hi, k, pw[t])
+            n_parts[k] += 1
+    for k in range(m):
+        if not (lo[k] == hi[k] and (n_cells[k] == 0 or n_parts[k] == 0)):
+            return False
+    return True

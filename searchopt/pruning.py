@@ -115,6 +115,11 @@ def _order_free(inc: Any, cell_w: FloatArray, vi: IntArray, pw: FloatArray, u: I
     at the threshold: k untouched particles of weight 1/N_p whose sum is the threshold
     (15 x 1/1500 = 0.01 on the paper scenario), where the bound alone cannot decide.
     """
+    if jit.started():  # the same test (searchopt._jit_graph), without scipy's row slicing
+        ok: bool = jit.compiled_graph().order_free(
+            inc.indptr, inc.indices, cell_w, vi, pw, u, inc.shape[0]
+        )
+        return ok
     sub = inc[u]  # CSR rows of u: their cells
     cw = cell_w[sub.indices]
     c_own = np.repeat(np.arange(u.size), np.diff(sub.indptr))

@@ -147,3 +147,24 @@ def test_compiled_pruning_mass_is_numpys(seed: int, n_parts: int, min_v: int) ->
         with pytest.MonkeyPatch.context() as mp:
             got, want = _both(mp, pruning_mass, g, cells, cw, parts, pw, R_FOR, t, keep, min_v)
         assert got.tobytes() == want.tobytes()
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.booleans())
+def test_compiled_order_free_is_numpys(seed: int, nan: bool) -> None:
+    # few distinct weights (0, -0.0 and ties, a NaN at times), vertices with cells only,
+    # particles only, both, or no non-zero term at all
+    from scipy.sparse import csr_matrix
+
+    rng = np.random.default_rng(seed)
+    n_v, n_c, n_p = int(rng.integers(1, 12)), int(rng.integers(1, 30)), int(rng.integers(0, 40))
+    dense = rng.random((n_v, n_c)) < rng.uniform(0, 0.5)
+    inc = csr_matrix(dense.astype(float))
+    values = np.array([0.0, -0.0, 0.25, 0.25, 1 / 3] + ([np.nan] if nan else []))
+    cell_w = rng.choice(values, n_c)
+    vi = rng.integers(0, n_v, n_p)
+    pw = rng.choice(values, n_p)
+    u = np.flatnonzero(rng.random(n_v) < 0.6)
+    with pytest.MonkeyPatch.context() as mp, np.errstate(invalid="ignore"):  # NaN's min
+        got, want = _both(mp, pruning._order_free, inc, cell_w, vi, pw, u)
+    assert got is want
