@@ -28,6 +28,7 @@ from ..problem import HorizonProblem
 from ..result import SolveResult
 from .common import Event, Master, solve_exact
 from .cpsat_cuts import FirstLooks, first_look_rows
+from .cpsat_split import SPLIT_AFTER, default_split, split_master
 from .jointmodel import ModelData, Row, T, U
 
 Array = np.ndarray
@@ -90,6 +91,11 @@ class CpsatBackend:
 
     ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
     (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
+
+    ``split`` (default: after a route-fixed phase of more than
+    :data:`~searchopt.models.cpsat_split.SPLIT_AFTER` deterministic seconds, where
+    :func:`~searchopt.models.cpsat_split.default_split` allows it): the masters are solved part by
+    part over the agents' routes, each part floored at the incumbent (:mod:`.cpsat_split`).
     """
 
     def __init__(
@@ -100,6 +106,7 @@ class CpsatBackend:
         first_looks: bool = False,
         route_phase: bool | None = None,
         eager: bool | None = None,
+        split: bool | None = None,
     ) -> None:
         self.md, self.budget = md, budget
         self.eager = eager_rows(md) if eager is None else eager
@@ -132,6 +139,12 @@ class CpsatBackend:
         self.m.model_proto.merge_text_format(self._strategy(hint))
         self.add_rows(md.rows + self.fl.rows)
         self.err = 0.0
+        self.obj = np.zeros(len(self.kind), np.int64)
+        self.cp_status: Any = None
+        self.cp_value = self.cp_bound = 0.0  # CP-SAT's last objective and bound (scaled, max)
+        # the master split by routes after a long route-fixed phase (:mod:`.cpsat_split`)
+        self.split = self.route_phase and default_split(md) if split is None else split
+        self.split_auto = split is None  # then only after a long phase
         self.events: list[Event] = []
         self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
 
@@ -205,6 +218,7 @@ class CpsatBackend:
         self.err = float(np.maximum(sc - ic, 0.0)[~self.is_t].sum()) + float(
             np.abs(ic[self.is_t]).sum()
         )
+        self.obj = ic.astype(np.int64)  # the scaled objective (maximised), for floors
         nz = np.flatnonzero(ic)
         self.m.clear_objective()
         obj = self.m.model_proto.objective
@@ -217,7 +231,13 @@ class CpsatBackend:
     ) -> Master:
         if self.route_phase and start is not None:
             self.route_phase = False  # once, on the first master's hint
-            return self._route_fixed(start, ROUTE_PHASE * time_limit, rel_gap, abs_gap)
+            res = self._route_fixed(start, ROUTE_PHASE * time_limit, rel_gap, abs_gap)
+            # a short phase says the master is short too: its parts would each pay a start
+            if self.split_auto:
+                self.split = self.split and self.solves[-1]["dtime"] > SPLIT_AFTER
+            return res
+        if self.split and start is not None:
+            return split_master(self, time_limit, start, rel_gap, abs_gap)
         return self._run(time_limit, start, rel_gap, abs_gap)
 
     def _route_fixed(
@@ -247,7 +267,11 @@ class CpsatBackend:
         rel_gap: float,
         abs_gap: float,
         bounds: bool = True,
+        dtime: float | None = None,
     ) -> Master:
+        """One CP-SAT solve of the model as it stands (its objective domain and variable
+        domains included), at most ``dtime`` deterministic time; CP-SAT's own status is kept in
+        ``self.cp_status`` (INFEASIBLE is a proof under an objective floor, :mod:`.cpsat_split`)."""
         self.m.clear_hints()  # (a reference taken before a clear is detached from the model)
         hint = self.m.model_proto.solution_hint
         if start is not None:
@@ -289,6 +313,8 @@ class CpsatBackend:
         p.catch_sigint_signal = False  # its own handler aborts when the solve runs in a thread
         for k, v in self.budget.options.items():
             _option(p, k, v)
+        if dtime is not None:
+            p.max_deterministic_time = dtime
         if bounds:
             sol.best_bound_callback = lambda b: self.events.append(
                 (time.perf_counter(), None, self.unscale(b))
@@ -296,6 +322,8 @@ class CpsatBackend:
         rec = _Recorder(self, bounds)
         st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
         r = sol.response_proto
+        self.cp_status = st
+        self.cp_value, self.cp_bound = r.objective_value, r.best_objective_bound
         self.solves.append(
             {
                 "wall_s": r.wall_time,
