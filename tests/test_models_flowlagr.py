@@ -87,6 +87,45 @@ def test_lagrangian_bounds_the_flow_lp_and_is_exact_at_its_duals(seed: int) -> N
         assert lag + const == pytest.approx(at_duals, rel=1e-9, abs=1e-12)
 
 
+@pytest.mark.parametrize("seed", SLEW[:4])
+def test_passes_over_the_live_arcs_are_the_longest_paths(seed: int) -> None:
+    """With a random third of the arcs dead, L(y) and the through-arc values (the passes run
+    over the live arcs only, FlowLagrangian._compress) equal the longest paths found by plain
+    relaxation rounds over the live arcs (no ranks), d = c - A'y dense; dead arcs get -inf."""
+    md, c, leaves = _leaves(seed)
+    rng = np.random.default_rng(seed)
+    for combo in leaves:
+        lf = LeafFlow(md, combo)
+        fl = FlowLagrangian(lf)
+        cost, _ = lf.cost(c)
+        y = rng.exponential(float(np.abs(cost).max()), len(fl.h)) * (rng.random(len(fl.h)) < 0.5)
+        fl.dead = rng.random(len(fl.tail)) < 1 / 3
+        d = cost - fl.a.toarray().T @ y
+        w = d[fl.var] + np.where(fl.xh >= 0, d[np.maximum(fl.xh, 0)], 0.0)
+        live = np.flatnonzero(~fl.dead)
+        fwd, bwd = np.full(fl.n_nodes, -math.inf), np.full(fl.n_nodes, -math.inf)
+        fwd[fl.srcs], bwd[fl.snks] = 0.0, 0.0
+        for _ in range(fl.n_nodes):  # (Bellman-Ford rounds, a DAG: at most n_nodes)
+            f0, b0 = fwd.copy(), bwd.copy()
+            for i in live:
+                t, h = fl.tail[i], fl.head[i]
+                fwd[h] = max(fwd[h], fwd[t] + w[i])
+                bwd[t] = max(bwd[t], bwd[h] + w[i])
+            if np.array_equal(f0, fwd) and np.array_equal(b0, bwd):
+                break
+        ref = float(y @ fl.h) + float(np.maximum(d[fl.ucol], 0.0).sum()) + fwd[fl.snks].sum()
+        with np.errstate(invalid="ignore"):  # (a route left with no path: -inf - -inf)
+            lag, thr = fl.through(cost, y)
+        assert fl.value(cost, y)[0] == pytest.approx(ref, rel=1e-9, abs=1e-12)
+        assert lag == pytest.approx(ref, rel=1e-9, abs=1e-12)
+        if not math.isfinite(ref):
+            continue
+        want = fwd[fl.tail] + w + bwd[fl.head] - fwd[fl.snks][fl.route[fl.tail]]
+        ok = ~fl.dead & np.isfinite(want)
+        assert np.allclose(thr[ok], want[ok], rtol=1e-9, atol=1e-12)
+        assert np.all(~np.isfinite(thr[fl.dead]) | (thr[fl.dead] == -math.inf))
+
+
 @pytest.mark.parametrize("seed", SLEW)
 def test_fixing_never_cuts_a_plan_above_the_incumbent(seed: int) -> None:
     """Start multipliers from one leaf's flow LP, then fixing at every other leaf against

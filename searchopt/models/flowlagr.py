@@ -79,20 +79,7 @@ class FlowLagrangian:
         self.var, self.xh = np.concatenate(var)[order], np.concatenate(xh)[order]
         self.n_nodes, self.srcs, self.snks = off, np.array(srcs), np.array(snks)
         self.route = np.repeat(np.arange(len(lf.paths)), [p[5] + 2 for p in lf.paths])
-        # the backward pass: arcs by their tail's rank, last first
-        tr = rank_all[self.tail]
-        self.back = np.argsort(-tr, kind="stable")
-        btr = tr[self.back]
-        cut = np.flatnonzero(np.r_[True, btr[1:] != btr[:-1], True])
-        self.bgroups = [(int(a), int(b)) for a, b in zip(cut[:-1], cut[1:], strict=True)]
-        hr = rank_all[self.head]
-        new = np.r_[True, self.head[1:] != self.head[:-1]]  # first arc into each head
-        self.groups: list[tuple[int, int, Array, Array]] = []
-        for r in range(1, int(hr.max(initial=0)) + 1):  # (layers of the DAGs, not arcs)
-            a0, a1 = np.searchsorted(hr, [r, r + 1])
-            if a1 > a0:
-                st = np.flatnonzero(new[a0:a1])
-                self.groups.append((int(a0), int(a1), st, self.head[a0 + st]))
+        self.tr, self.hr = rank_all[self.tail], rank_all[self.head]  # tail and head ranks
         self.xmask = self.xh >= 0
         self.dead = np.zeros(len(self.tail), bool)  # arcs fixed at 0 (:meth:`fix`)
         # the arc weights d_f + d_x(head) as one product (sparse, columns in order: the same
@@ -105,8 +92,42 @@ class FlowLagrangian:
             (np.ones(m + len(xa)), (np.r_[ar, xa], np.r_[self.var, self.xh[xa]])), shape=(m, lf.n)
         )
         self.arcs.sort_indices()
+        self._compress()
         self.j7 = lf.kinds[coup] == J7
         self.at_o = a[~self.j7].T.tocsr()
+
+    def _compress(self) -> None:
+        """The passes' arrays over the live arcs only (not ``dead``, in the same order): a dead
+        arc's weight is -inf, so it never sets a maximum, and L, the maximiser and the
+        through-arc values are the same doubles without it; after the first fixing round of
+        a slew leaf a fifth to a half of the arcs are left (exact-tried.md, tenth session)."""
+        live = np.flatnonzero(~self.dead)
+        self._seen = (self.dead, int(len(live)))
+        lt, lh = self.tail[live], self.head[live]
+        self.live, self.lt, self.lh = live, lt, lh
+        self.lvar, self.lxh, self.larcs = self.var[live], self.xh[live], self.arcs[live]
+        # the forward pass: layers by the head's rank (the arcs are sorted by it, then head)
+        hr = self.hr[live]
+        new = np.r_[True, lh[1:] != lh[:-1]]  # first arc into each head
+        self.groups: list[tuple[int, int, Array, Array]] = []
+        for r in range(1, int(hr.max(initial=0)) + 1):  # (layers of the DAGs, not arcs)
+            a0, a1 = np.searchsorted(hr, [r, r + 1])
+            if a1 > a0:
+                st = np.flatnonzero(new[a0:a1])
+                self.groups.append((int(a0), int(a1), st, lh[a0 + st]))
+        # the backward pass: arcs by their tail's rank, last first
+        tr = self.tr[live]
+        self.back = np.argsort(-tr, kind="stable")
+        btr = tr[self.back]
+        cut = np.flatnonzero(np.r_[True, btr[1:] != btr[:-1], True])
+        self.bgroups = [(int(a), int(b)) for a, b in zip(cut[:-1], cut[1:], strict=True)]
+
+    def _fresh(self) -> None:
+        """:meth:`_compress` again if ``dead`` changed since (set or grown)."""
+        if self._seen[0] is not self.dead or self._seen[1] != len(self.dead) - int(
+            np.count_nonzero(self.dead)
+        ):
+            self._compress()
 
     def multipliers(self, known: tuple[Array, Array] | None) -> Array:
         """Start multipliers: those of the rows of the same key in ``known`` = (sorted keys,
@@ -121,18 +142,18 @@ class FlowLagrangian:
         return y
 
     def weights(self, cost: Array, y: Array) -> tuple[Array, Array]:
-        """(reduced costs d = c - A_R'y of the leaf's columns, arc weights d_f + d_x(head);
-        the arcs fixed at 0 (``self.dead``) -inf)."""
+        """(reduced costs d = c - A_R'y of the leaf's columns, the live arcs' weights
+        d_f + d_x(head): those not fixed at 0 in ``self.dead``, :meth:`_compress`)."""
+        self._fresh()
         d = cost - (self.at @ y if y[self.j7].any() else self.at_o @ y[~self.j7])
-        w = self.arcs @ d
-        w[self.dead] = -math.inf
-        return d, w
+        return d, self.larcs @ d
 
     def forward(self, w: Array) -> Array:
-        """Longest path values from each route's source to every node (-inf: unreached)."""
+        """Longest path values from each route's source to every node (-inf: unreached), ``w``
+        the live arcs' weights."""
         val = np.full(self.n_nodes, -math.inf)
         val[self.srcs] = 0.0
-        tail = self.tail
+        tail = self.lt
         for a0, a1, st, hs in self.groups:
             val[hs] = np.maximum.reduceat(val[tail[a0:a1]] + w[a0:a1], st)
         return val
@@ -145,27 +166,29 @@ class FlowLagrangian:
         bwd = np.full(self.n_nodes, -math.inf)
         bwd[self.snks] = 0.0
         o = self.back
-        t, h, wb = self.tail[o], self.head[o], w[o]
+        t, h, wb = self.lt[o], self.lh[o], w[o]
         for a0, a1 in self.bgroups:  # (layers)
             np.maximum.at(bwd, t[a0:a1], bwd[h[a0:a1]] + wb[a0:a1])
         best = val[self.snks]
         total = float(y @ self.h) + float(np.maximum(d[self.ucol], 0.0).sum()) + float(best.sum())
-        return total, val[self.tail] + w + bwd[self.head] - best[self.route[self.tail]]
+        wa = np.full(len(self.tail), -math.inf)  # every arc's weight, -inf the dead ones
+        wa[self.live] = w
+        return total, val[self.tail] + wa + bwd[self.head] - best[self.route[self.tail]]
 
     def value(self, cost: Array, y: Array) -> tuple[float, Array]:
         """(L(y) without the route constant, a subgradient h_R - A_R v*) at y >= 0, ``cost``
         the leaf's local costs (LeafFlow.cost)."""
         d, w = self.weights(cost, y)
         val = self.forward(w)
-        tail = self.tail
+        tail = self.lt
         du = d[self.ucol]
         total = float(y @ self.h) + float(np.maximum(du, 0.0).sum()) + float(val[self.snks].sum())
         if total == -math.inf:  # a route with every path fixed at 0: no plan (beats inc)
             return total, np.zeros(len(self.h))
         # the maximiser: a tight arc into every node on the paths back from the sinks
-        tight = np.flatnonzero(val[tail] + w == val[self.head])
+        tight = np.flatnonzero(val[tail] + w == val[self.lh])
         pred = np.full(self.n_nodes, -1)
-        pred[self.head[tight]] = tight
+        pred[self.lh[tight]] = tight
         on: list[int] = []
         srcs = set(self.srcs.tolist())
         for node in self.snks.tolist():
@@ -175,8 +198,8 @@ class FlowLagrangian:
                 node = int(tail[arc])
         v = np.zeros(self.lf.n)
         arcs = np.array(on, int)
-        v[self.var[arcs]] = 1.0
-        xs = self.xh[arcs]
+        v[self.lvar[arcs]] = 1.0
+        xs = self.lxh[arcs]
         v[xs[xs >= 0]] = 1.0
         v[self.ucol[du > 0]] = 1.0
         return total, self.h - self.a @ v
@@ -218,6 +241,7 @@ class FlowLagrangian:
             if not new.any():
                 break
             self.dead |= new
+            self._compress()
         dead = np.zeros(self.lf.n, bool)
         dead[self.var[self.dead]] = True
         return best, dead
