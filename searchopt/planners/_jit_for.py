@@ -2,7 +2,7 @@
 
 The particles inside FOR(P) of a segment are those within r_for of one of its pieces, tested
 with the point-to-piece distance of ``forsets._near_pieces`` on the pieces of ``forsets._pieces``
-(the same doubles in the same order); buckets of side r_for only choose which pairs get the
+(the same doubles in the same order); buckets of side r_for / 2 only choose which pairs get the
 test. (A route's reward, from these sets, is ``_jit.route_rewards``: beside the pairwise sum.)
 """
 
@@ -31,7 +31,7 @@ def segment_particles(
     out = np.empty(max(16, 4 * n), np.int64)
     if n == 0:
         return ptr, out[:0]
-    side = max(r, 1e-6)
+    side = max(r / 2, 1e-6)  # r / 2: a piece's window of bins is a closer fit (r: 1.3x the tests)
     ox, oy = x.min() - side, y.min() - side
     nbx = int((x.max() - ox) / side) + 2
     nby = int((y.max() - oy) / side) + 2
