@@ -231,8 +231,10 @@ def plan_gbmps(pr: HorizonProblem, scorer: PathScorer | str, lt: LookTable | Non
         else:
             for c in choice[choice >= 0]:
                 table.apply(u, int(c))
-        ch = np.asarray(choice, np.int64).tolist()
-        xy = table.cand_aim[ch].tolist() if table.n_cands else ch  # as Python floats
+        idx = np.asarray(choice, np.int64)
+        ch = idx.tolist()
+        # as Python floats; take, not a fancy index of (n, 2) rows (4x slower: 9.2 vs 2.2 us)
+        xy = table.cand_aim.take(idx, axis=0).tolist() if table.n_cands else ch
         aims = tuple(None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True))
         agents.append(AgentPlan(pr.routes(a)[r].path, aims))
     return Plan(tuple(agents))
@@ -286,8 +288,9 @@ def _plan_decoupled(pr: HorizonProblem, u: Array) -> Plan:
                 u, np.asarray(choice, np.int64), table.cov_ptr, table.cov_el, table.cand_miss
             )
             aims = table.cand_aim
-        ch = np.asarray(choice, np.int64).tolist()
-        xy = aims[ch].tolist() if len(aims) else ch  # as Python floats
+        idx = np.asarray(choice, np.int64)
+        ch = idx.tolist()
+        xy = aims.take(idx, axis=0).tolist() if len(aims) else ch  # as Python floats (as above)
         at = [None if c < 0 else (q[0], q[1]) for c, q in zip(ch, xy, strict=True)]
         agents.append(AgentPlan(tuple(rows.paths[r].tolist()), tuple(at)))
     return Plan(tuple(agents))
