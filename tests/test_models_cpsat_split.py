@@ -85,3 +85,26 @@ def test_default_split_rule() -> None:
         md = jointmodel.build_model(tiny(s))
         want = int(cf["agents"]) >= 2 and md.n_slew_rows > 0 and not cf["falloff"]  # type: ignore[call-overload]
         assert cpsat_split.default_split(md) == want, (s, cf)
+
+
+def test_split_master_out_of_time_has_no_bound() -> None:
+    """A part left unsolved at the time limit leaves the master without a bound (never
+    "optimal"); with time, the same master is optimal with a bound at least brute force's."""
+    pr = tiny(SEEDS[0])
+    md = jointmodel.build_model(pr)
+    start = common.warm_start(pr, md.lt)
+    budget = Budget(time_limit=30)
+    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=False, split=True)
+    lam = 0.0 if not md.rate else float(bruteforce.solve(pr).objective) * 0.5
+    be.set_objective(md.c_reward - lam * md.c_time)
+    gaps = common.master_gaps(md, budget, lam)
+    out = cpsat_split.split_master(be, 0.0, md.encode(start), *gaps)
+    assert out.status == "time_limit" and out.bound is None and not be.solves
+    full = cpsat_split.split_master(be, 30.0, md.encode(start), *gaps)
+    assert full.status == "optimal" and full.bound is not None
+    # the master's optimum over brute force's plans: max c.v = R - lam T at the best plan
+    best = bruteforce.solve(pr)
+    assert best.plan is not None
+    v = md.encode(best.plan)
+    assert v is not None
+    assert full.bound >= float((md.c_reward - lam * md.c_time) @ v) - 1e-9
