@@ -95,11 +95,16 @@ class SensorModel:
         True everywhere without a slew limit or without a previous aim. Broadcasts: ``aims``
         (..., 2) against ``last`` (..., 2) and ``gap``.
         """
-        q = np.asarray(aims, float)
+        q, g = np.asarray(aims, float), np.asarray(gap, float)
         if self.slew_km is None or last is None:
-            return np.ones(q.shape[:-1], bool)
+            # the shape a limit would give: a pairwise call (aims (n, 1, 2) against last
+            # (1, m, 2)) gets its whole (n, m) table, not one column of it
+            shapes = [q.shape[:-1], g.shape]
+            if last is not None:
+                shapes.append(np.shape(last)[:-1])
+            return np.ones(np.broadcast_shapes(*shapes), bool)
         d2 = ((q - np.asarray(last, float)) ** 2).sum(-1)
-        return within(d2, self.slew_km * np.asarray(gap, float))
+        return within(d2, self.slew_km * g)
 
 
 @dataclass(frozen=True, eq=False)

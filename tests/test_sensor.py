@@ -58,6 +58,11 @@ def test_slew_exactly_at_the_limit():
         [True, False],
         [False, True],
     ]
+    # without a limit (or a previous aim) the same pairwise shape, all True: (3, 2), not (3, 1)
+    for sensor, prev in ((free, b), (S, None)):
+        got = sensor.slew_ok(a, prev, np.array([[2, 2]]))
+        assert got.shape == (3, 2) and got.all()
+    assert free.slew_ok(aims[0], last, np.array([1, 2, 3])).tolist() == [True, True, True]
 
 
 def test_for_boundary_and_falloff_pd():
