@@ -12,6 +12,7 @@
   and numba's math.hypot are both the C library's hypot);
 * :func:`order_free`: ``pruning._order_free``, the test that a vertex mass the bound cannot
   decide is vertex_mass's bit for bit (its terms all one float of one kind).
+* :func:`csr`: ``Graph._csr``, the adjacency with each row's neighbours ascending.
 
 tests/test_graph_kernels.py compares each with the numpy code.
 """
@@ -258,3 +259,32 @@ def order_free(
         if not (lo[k] == hi[k] and (n_cells[k] == 0 or n_parts[k] == 0)):
             return False
     return True
+
+
+@numba.njit(cache=True)
+def csr(edges: Array, n: int) -> tuple[Array, Array]:
+    """``Graph._csr``: (indptr, indices) of the edges both ways, each row's neighbours
+    ascending (np.lexsort((dst, src)) on unique pairs: the same arrays)."""
+    indptr = np.zeros(n + 1, np.int64)
+    for k in range(len(edges)):
+        indptr[edges[k, 0] + 1] += 1
+        indptr[edges[k, 1] + 1] += 1
+    for v in range(n):
+        indptr[v + 1] += indptr[v]
+    fill = indptr[:-1].copy()
+    indices = np.empty(2 * len(edges), np.int64)
+    for k in range(len(edges)):
+        a, b = edges[k, 0], edges[k, 1]
+        indices[fill[a]] = b
+        fill[a] += 1
+        indices[fill[b]] = a
+        fill[b] += 1
+    for v in range(n):  # a row's few neighbours: insertion sort
+        for i in range(indptr[v] + 1, indptr[v + 1]):
+            x = indices[i]
+            j = i - 1
+            while j >= indptr[v] and indices[j] > x:
+                indices[j + 1] = indices[j]
+                j -= 1
+            indices[j + 1] = x
+    return indptr, indices

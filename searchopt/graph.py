@@ -17,6 +17,8 @@ import numpy as np
 import numpy.typing as npt
 from scipy.spatial import cKDTree
 
+from . import jit
+
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
 BoolArray = npt.NDArray[np.bool_]
@@ -56,6 +58,11 @@ class Graph:
     @cached_property
     def _csr(self) -> tuple[IntArray, IntArray]:
         """CSR adjacency ``(indptr, indices)`` with each row's neighbours sorted."""
+        if jit.started():  # the same arrays by one compiled pass (searchopt._jit_graph)
+            out: tuple[IntArray, IntArray] = jit.compiled_graph().csr(
+                self.edges, self.positions.shape[0]
+            )
+            return out
         src = np.concatenate([self.edges[:, 0], self.edges[:, 1]])
         dst = np.concatenate([self.edges[:, 1], self.edges[:, 0]])
         order = np.lexsort((dst, src))

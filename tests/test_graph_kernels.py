@@ -168,3 +168,18 @@ def test_compiled_order_free_is_numpys(seed: int, nan: bool) -> None:
     with pytest.MonkeyPatch.context() as mp, np.errstate(invalid="ignore"):  # NaN's min
         got, want = _both(mp, pruning._order_free, inc, cell_w, vi, pw, u)
     assert got is want
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.sampled_from(list(BASES)), st.floats(0.0, 0.9))
+def test_compiled_csr_is_numpys(seed: int, name: str, p: float) -> None:
+    # pruned lattices (isolated vertices, joins) and the base lattices themselves; no edge
+    base = BASES[name]
+    rng = np.random.default_rng(seed)
+    g = dynamic_graph(base, rng.random(len(base.positions)), p, [], min_vertices=0)
+    empty = Graph(base.positions, np.zeros((0, 2), int), base.active, "x")
+    for graph in (g, base, empty):
+        with pytest.MonkeyPatch.context() as mp:
+            got, want = _both(mp, lambda h: Graph(h.positions, h.edges, h.active, "x")._csr, graph)
+        for a, b in zip(got, want, strict=True):
+            assert a.dtype == b.dtype and a.tolist() == b.tolist()
