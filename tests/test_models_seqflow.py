@@ -113,7 +113,13 @@ def test_compact_first_mip_given_up_stays_exact(monkeypatch: pytest.MonkeyPatch)
     instance skips it, and every one still ends at brute force's optimum."""
     monkeypatch.setattr(leafsolve, "COMPACT_FIRST_S", 0.0)  # every compact MIP fails to close
     monkeypatch.setattr(leafsolve, "COMPACT_GIVE_UP", 1)
-    skipped = 0
+    assert _exact_on_every_slew_instance("compact_skipped") > 0
+
+
+def _exact_on_every_slew_instance(stat: str) -> int:
+    """Route branching proves brute force's optimum on every tiny slew instance, with a valid
+    bound; the sum of its ``stat`` counts over them (how often the rule under test ran)."""
+    used = 0
     for seed in SLEW:
         pr = tiny(seed)
         best = bruteforce.solve(pr)
@@ -121,8 +127,8 @@ def test_compact_first_mip_given_up_stays_exact(monkeypatch: pytest.MonkeyPatch)
         assert res.status == "optimal"
         assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
         assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
-        skipped += int(res.info["compact_skipped"])  # type: ignore[call-overload]
-    assert skipped > 0
+        used += int(res.info[stat])  # type: ignore[call-overload]
+    return used
 
 
 def test_waiting_flow_mips_and_requeued_leaves_are_exercised(
@@ -301,16 +307,7 @@ def test_integral_agents_branched_first_stay_exact(monkeypatch: pytest.MonkeyPat
     (routebb.INT_FIRST_FREE free agents or more; 1 here, so the rule runs on these tiny
     instances): it does on some, and every one still ends at brute force's optimum."""
     monkeypatch.setattr(routebb, "INT_FIRST_FREE", 1)
-    used = 0
-    for seed in SLEW:
-        pr = tiny(seed)
-        best = bruteforce.solve(pr)
-        res = milp.solve(pr, Budget(time_limit=60))
-        assert res.status == "optimal"
-        assert res.objective == pytest.approx(best.objective, rel=1e-6, abs=1e-12)
-        assert res.bound is not None and res.bound >= best.objective * (1 - 1e-6) - 1e-12
-        used += int(res.info["int_first"])  # type: ignore[call-overload]
-    assert used > 0
+    assert _exact_on_every_slew_instance("int_first") > 0
 
 
 @pytest.mark.parametrize("seed", SLEW[:5])
