@@ -2,12 +2,12 @@
 
 :func:`agent_step` runs, for one agent, what the decoupled planner otherwise calls kernel by
 kernel from Python: the FOR(P) reward of every route (``_jit.route_rewards`` on the segments of
-``forpath._routes``, eq 17), the
-choice of eq 18 (``gbmps._pick``: r / max(c / speed, 1e-9), numpy's argmax), the tasks of the
-chosen route (``_jit_tasks.path_tasks``), its schedule (``_jit.greedy`` then ``_jit.improve``,
-as ``gbmps.best_schedule``) and update (12) of the remaining mass (``_jit.apply_all``). The
-same functions on the same arrays: the same doubles, so the same plans
-(tests/test_plan_kernel.py compares it with the step by step planner and the numpy one).
+``forpath._routes``, eq 17), the choice of eq 18 (``gbmps._pick``: r / max(c / speed, 1e-9),
+numpy's argmax), the tasks of the chosen route (``_jit_tasks.path_tasks``), its schedule
+(``_jit.greedy_into`` then ``_jit.improve_from``, as ``gbmps.best_schedule``) and update (12)
+of the remaining mass (``_jit.apply_all``). The same functions on the same arrays: the same
+doubles, so the same plans (tests/test_plan_kernel.py compares it with the step by step planner
+and the numpy one).
 
 numba's disk cache checks only the source file of the function it caches, not those of the
 functions compiled into it, so :func:`_drop_stale` empties this module's cache when the

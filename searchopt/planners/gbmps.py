@@ -55,9 +55,12 @@ def best_schedule(
         sl = np.asarray(slots, np.int64)
         lo, hi = lt.slot_ptr[sl], lt.slot_ptr[sl + 1]
         arrays = (lo, hi, lt.cov_ptr, lt.cov_el, lt.cand_pd, lt.cand_miss)
-        if start is None:
-            start = kernels.compiled().greedy(*arrays, u)
-        out: Array = kernels.compiled().improve(*arrays, np.asarray(start, np.int64), u, 4)
+        if start is None:  # as agent_step: the ascent starts from greedy's own mass
+            v = u.copy()
+            first = kernels.compiled().greedy_into(*arrays, v)
+            out: Array = kernels.compiled().improve_from(*arrays, first, u, v, 4)
+        else:
+            out = kernels.compiled().improve(*arrays, np.asarray(start, np.int64), u, 4)
         return out
     if start is None:
         last = lt.problem.agents[a].last_aim
