@@ -81,7 +81,7 @@ class FlowLagrangian:
         self.route = np.repeat(np.arange(len(lf.paths)), [p[5] + 2 for p in lf.paths])
         self.tr, self.hr = rank_all[self.tail], rank_all[self.head]  # tail and head ranks
         self.xmask = self.xh >= 0
-        self.dead = np.zeros(len(self.tail), bool)  # arcs fixed at 0 (:meth:`fix`)
+        self._dead = np.zeros(len(self.tail), bool)  # arcs fixed at 0 (:attr:`dead`)
         # the arc weights d_f + d_x(head) as one product (sparse, columns in order: the same
         # doubles, x + f = f + x); A' without the long-gap J7 rows, whose multipliers stay 0
         # on the slew leaves (0 of 4.8 million over a solve of paper-4a-h3-slew-rate): their
@@ -96,13 +96,23 @@ class FlowLagrangian:
         self.j7 = lf.kinds[coup] == J7
         self.at_o = a[~self.j7].T.tocsr()
 
+    @property
+    def dead(self) -> Array:
+        """The arcs fixed at 0 (:meth:`fix`, or set by the caller); setting it rebuilds the
+        passes' arrays over the arcs left (:meth:`_compress`)."""
+        return self._dead
+
+    @dead.setter
+    def dead(self, dead: Array) -> None:
+        self._dead = dead
+        self._compress()
+
     def _compress(self) -> None:
         """The passes' arrays over the live arcs only (not ``dead``, in the same order): a dead
         arc's weight is -inf, so it never sets a maximum, and L, the maximiser and the
         through-arc values are the same doubles without it; after the first fixing round of
         a slew leaf a fifth to a half of the arcs are left (exact-tried.md, tenth session)."""
-        live = np.flatnonzero(~self.dead)
-        self._seen = (self.dead, int(len(live)))
+        live = np.flatnonzero(~self._dead)
         lt, lh = self.tail[live], self.head[live]
         self.live, self.lt, self.lh = live, lt, lh
         self.lvar, self.lxh, self.larcs = self.var[live], self.xh[live], self.arcs[live]
@@ -122,13 +132,6 @@ class FlowLagrangian:
         cut = np.flatnonzero(np.r_[True, btr[1:] != btr[:-1], True])
         self.bgroups = [(int(a), int(b)) for a, b in zip(cut[:-1], cut[1:], strict=True)]
 
-    def _fresh(self) -> None:
-        """:meth:`_compress` again if ``dead`` changed since (set or grown)."""
-        if self._seen[0] is not self.dead or self._seen[1] != len(self.dead) - int(
-            np.count_nonzero(self.dead)
-        ):
-            self._compress()
-
     def multipliers(self, known: tuple[Array, Array] | None) -> Array:
         """Start multipliers: those of the rows of the same key in ``known`` = (sorted keys,
         values) (a sibling leaf's), 0 for rows it does not have."""
@@ -144,7 +147,6 @@ class FlowLagrangian:
     def weights(self, cost: Array, y: Array) -> tuple[Array, Array]:
         """(reduced costs d = c - A_R'y of the leaf's columns, the live arcs' weights
         d_f + d_x(head): those not fixed at 0 in ``self.dead``, :meth:`_compress`)."""
-        self._fresh()
         d = cost - (self.at @ y if y[self.j7].any() else self.at_o @ y[~self.j7])
         return d, self.larcs @ d
 
@@ -240,8 +242,7 @@ class FlowLagrangian:
             new = (lag + const + thr <= inc - margin) & ~self.dead
             if not new.any():
                 break
-            self.dead |= new
-            self._compress()
+            self.dead |= new  # (the setter: the passes over the arcs left)
         dead = np.zeros(self.lf.n, bool)
         dead[self.var[self.dead]] = True
         return best, dead
