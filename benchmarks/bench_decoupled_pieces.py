@@ -34,10 +34,18 @@ from searchopt.planners.gbmps import plan_gbmps
 from searchopt.pruning import _LAST as graph_memo
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator
-from searchopt.world import _copy_stream, snapshot
+from searchopt.world import snapshot
 
 RECORDING = [False]
 CALLS: dict[str, tuple[Any, list[tuple[Any, ...]]]] = {}
+
+
+def _predict(belief: Any, offsets: Any, stream: Any) -> Any:
+    """The prediction as snapshot draws it: from the stream itself, its state put back (after
+    cb94a4e, world._predict_pure), or from a copy of the stream on older checkouts."""
+    if hasattr(_world, "_predict_pure"):
+        return _world._predict_pure(belief, offsets, stream)
+    return belief.predict(offsets, _world._copy_stream(stream))
 
 
 def _record(owner: Any, name: str, label: str) -> None:
@@ -149,7 +157,7 @@ def main() -> None:
     for _ in range(7):
         c0 = time.process_time()
         for b, offsets, stream in predict:
-            b.predict(offsets, _copy_stream(stream))
+            _predict(b, offsets, stream)
         best = min(best, time.process_time() - c0)
     print(f"  {'predict':16s} {1e6 * best / len(predict):8.1f} us per replan")
 

@@ -284,27 +284,13 @@ def _predict_pure(belief: Belief, offsets: Array, rng: np.random.Generator) -> A
     rather than a copy drawing: a fresh generator costs its seeding and, in the compiled walk,
     numba's unboxing of a new bit generator (about 45 us in all per snapshot). The world is
     not shared between threads, so nothing else draws from it meanwhile. Other bit
-    generators are deep-copied (:func:`_copy_stream`).
+    generators are deep-copied, and the copy draws.
     """
     bg = rng.bit_generator
     if type(bg) not in _BIT_GENERATORS:
-        return belief.predict(offsets, _copy_stream(rng))
+        return belief.predict(offsets, copy.deepcopy(rng))
     state = bg.state
     try:
         return belief.predict(offsets, rng)
     finally:
         bg.state = state
-
-
-def _copy_stream(rng: np.random.Generator) -> np.random.Generator:
-    """A generator that draws what ``rng`` would draw next, leaving ``rng`` as it was.
-
-    The bit generator's state copied into a fresh one (a third of deepcopy's time); other
-    bit generators than numpy's are deep-copied.
-    """
-    bg = rng.bit_generator
-    if type(bg) not in _BIT_GENERATORS:
-        return copy.deepcopy(rng)
-    fresh = type(bg)(0)
-    fresh.state = bg.state
-    return np.random.Generator(fresh)

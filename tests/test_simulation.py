@@ -14,7 +14,7 @@ from searchopt.evaluate import check_plan, evaluate
 from searchopt.registry import get
 from searchopt.resources import scenario_path
 from searchopt.simulation import Simulator, planning_instances, simulate
-from searchopt.world import _copy_stream, snapshot
+from searchopt.world import snapshot
 
 SMALL = scenario_path("small")
 REGRESSION = Path(__file__).parent / "data" / "regression_metrics.json"
@@ -139,23 +139,6 @@ def test_snapshot_is_pure(small):
 
 
 @pytest.mark.parametrize("kind", ["PCG64", "PCG64DXSM", "MT19937", "Philox", "SFC64"])
-def test_stream_copy_draws_what_the_stream_would(kind):
-    rng = np.random.Generator(getattr(np.random, kind)(11))
-    rng.standard_normal(3)
-    rng.random()  # PCG64 keeps a spare 32-bit word: the copy must keep it too
-    rng.integers(0, 2**31, dtype=np.uint32)
-    ref = copy.deepcopy(rng)
-    twin = _copy_stream(rng)
-    z = rng.standard_normal(50).tobytes()
-    assert z == ref.standard_normal(50).tobytes()  # the original is left as it was
-    assert twin.standard_normal(50).tobytes() == z
-    assert (
-        twin.integers(0, 2**31, 9, dtype=np.uint32).tolist()
-        == rng.integers(0, 2**31, 9, dtype=np.uint32).tolist()
-    )
-
-
-@pytest.mark.parametrize("kind", ["PCG64", "MT19937", "Philox", "SFC64"])
 def test_snapshot_draws_what_the_stream_would_and_puts_it_back(small, kind):
     """The default draw of a snapshot (the stream's own, its state put back; SFC64 a copy's)."""
     sim = Simulator(small, seed=4)
