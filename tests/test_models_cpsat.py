@@ -146,3 +146,47 @@ def test_hint_phase_rule(name: str, limit: int) -> None:
     pr = HorizonProblem.load(INST / f"{name}.json")
     _, be = _chain(pr, Budget(time_limit=30))
     assert be.hint_limit == limit
+
+
+@pytest.mark.parametrize(
+    ("name", "inprocessing"),
+    [
+        ("paper-2a-h3-rate", False),
+        ("paper-4a-h3-rate", False),
+        ("small-2a-h2-rate", False),
+        ("tiny-1a-h3-falloff-reward", False),  # varying P_D, no slew
+        ("small-2a-h2-slew-rate", True),  # slew rows
+        ("tiny-2a-h2-slew-reward", True),
+    ],
+)
+def test_inprocessing_rule(name: str, inprocessing: bool) -> None:
+    """CP-SAT's SAT inprocessing runs only under slew rows, and every solve is given that
+    setting (the solve record reads it back from the parameters CP-SAT ran with)."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    budget = Budget(time_limit=30)
+    md, be = _chain(pr, budget)
+    assert (md.n_slew_rows > 0) is inprocessing
+    assert cpsat.sat_inprocessing(md) is inprocessing and be.inprocessing is inprocessing
+    res = common.optimise(md, be, budget, "cpsat", 0.0)
+    assert res.status == "optimal"
+    assert [s["inprocessing"] for s in be.solves] == [float(inprocessing)] * len(be.solves)
+
+
+@pytest.mark.parametrize("seed", SEEDS[:10])
+def test_inprocessing_on_and_off_prove_brute_forces_optimum(seed: int) -> None:
+    """Inprocessing changes CP-SAT's search, not the model: both prove brute force's optimum."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr).objective
+    budget = Budget(time_limit=30)
+    for on in (True, False):
+        res, be = common.solve_exact(
+            pr,
+            budget,
+            "cpsat",
+            lambda md, start, on=on: cpsat.CpsatBackend(
+                md, budget, md.encode(start), inprocessing=on
+            ),
+        )
+        assert all(s["inprocessing"] == float(on) for s in be.solves)
+        assert res.status == "optimal" and close(res.objective, best), (on, res.objective, best)
+        assert res.bound is not None and res.bound >= best * (1 - 1e-6)

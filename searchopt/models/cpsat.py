@@ -92,6 +92,9 @@ class CpsatBackend:
     ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
     (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
 
+    ``inprocessing`` (default: :func:`sat_inprocessing`): CP-SAT's SAT inprocessing (probing,
+    vivification and clause minimisation at the root) on or off.
+
     ``split`` (default: after a route-fixed phase of more than
     :data:`~searchopt.models.cpsat_split.SPLIT_AFTER` deterministic seconds, where
     :func:`~searchopt.models.cpsat_split.default_split` allows it): the masters are solved part by
@@ -107,9 +110,11 @@ class CpsatBackend:
         route_phase: bool | None = None,
         eager: bool | None = None,
         split: bool | None = None,
+        inprocessing: bool | None = None,
     ) -> None:
         self.md, self.budget = md, budget
         self.eager = eager_rows(md) if eager is None else eager
+        self.inprocessing = sat_inprocessing(md) if inprocessing is None else inprocessing
         # the route-fixed first phase (:meth:`_route_fixed`)
         self.route_phase = default_route_phase(md) if route_phase is None else route_phase
         # the hint phase (CP-SAT walks the hint before its search) off with two or more agents,
@@ -304,6 +309,7 @@ class CpsatBackend:
                 'subsolvers: "lp_search"'
             )
         p.add_lp_constraints_lazily = not self.eager
+        p.use_sat_inprocessing = self.inprocessing
         p.hint_conflict_limit = self.hint_limit
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
@@ -330,6 +336,7 @@ class CpsatBackend:
                 "dtime": r.deterministic_time,
                 "branches": r.num_branches,
                 "lp_iterations": r.num_lp_iterations,
+                "inprocessing": float(sol.parameters.use_sat_inprocessing),
             }
         )
         if st == cp_model.INFEASIBLE:
@@ -354,6 +361,19 @@ def eager_rows(md: ModelData) -> bool:
     if md.n_slew_rows or np.any(md.kind == T):
         return False
     return int(np.prod(np.bincount(md.leaf_agent).astype(float))) <= EAGER_COMBOS
+
+
+def sat_inprocessing(md: ModelData) -> bool:
+    """Whether CP-SAT runs its SAT inprocessing (probing, vivification, clause minimisation,
+    run at the root): only under slew rows. Elsewhere the LP search returned to the root after
+    about every other branch to run it (paper-2a-h3-rate seed 0: 6 174 returns in 11 680
+    branches; 11 in 4 086 without it) and it bought no search: without it CP-SAT's CPU time
+    over seeds 0-3 fell by 19 % on paper-2a-h3-rate and 26 % on paper-4a-h3-rate (deterministic
+    time 2.00 -> 1.17, 6.51 -> 4.15); the short searches spent the same deterministic time
+    (it never ran there). Under slew it stays: tiny-2a-h2-slew-reward 0.080 -> 0.106, and the
+    slew instance's split masters were not re-measured (exact-tried.md, "CP-SAT within 3x,
+    eighth session (A)")."""
+    return md.n_slew_rows > 0
 
 
 def default_route_phase(md: ModelData) -> bool:
