@@ -288,3 +288,39 @@ def csr(edges: Array, n: int) -> tuple[Array, Array]:
                 j -= 1
             indices[j + 1] = x
     return indptr, indices
+
+
+@numba.njit(cache=True)
+def joined(sub: Array, extra: Array) -> Array:
+    """The edge rows ``Graph`` makes of sub (unique rows i < j in lexicographic order: a base's
+    edges between survivors) and the join's vertex pairs ``extra`` (one per component pair, so
+    none is an edge of sub): each row sorted, then all rows merged in order, as np.unique of
+    the keys i * V + j would order them; a repeated pair is kept once."""
+    k = len(extra)
+    ex = np.empty((k, 2), np.int64)
+    for t in range(k):
+        a, b = extra[t, 0], extra[t, 1]
+        ex[t, 0], ex[t, 1] = min(a, b), max(a, b)
+    for t in range(1, k):  # the join's few pairs: insertion sort, lexicographic
+        x0, x1 = ex[t, 0], ex[t, 1]
+        j = t - 1
+        while j >= 0 and (ex[j, 0] > x0 or (ex[j, 0] == x0 and ex[j, 1] > x1)):
+            ex[j + 1, 0], ex[j + 1, 1] = ex[j, 0], ex[j, 1]
+            j -= 1
+        ex[j + 1, 0], ex[j + 1, 1] = x0, x1
+    out = np.empty((len(sub) + k, 2), np.int64)
+    i = j = m = 0
+    while i < len(sub) or j < k:
+        if j >= k or (
+            i < len(sub)
+            and (sub[i, 0] < ex[j, 0] or (sub[i, 0] == ex[j, 0] and sub[i, 1] <= ex[j, 1]))
+        ):
+            a, b = sub[i, 0], sub[i, 1]
+            i += 1
+        else:
+            a, b = ex[j, 0], ex[j, 1]
+            j += 1
+        if m == 0 or out[m - 1, 0] != a or out[m - 1, 1] != b:
+            out[m, 0], out[m, 1] = a, b
+            m += 1
+    return out[:m].copy()

@@ -55,6 +55,22 @@ class Graph:
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
 
+    @classmethod
+    def _canonical(
+        cls, positions: FloatArray, edges: IntArray, active: BoolArray, kind: str
+    ) -> Graph:
+        """A graph from arrays that already are what construction makes of them (finite (V, 2)
+        float64 positions, a (V,) bool mask, int64 edge rows i < j, unique, in lexicographic
+        order, between active vertices), neither copied nor checked: a G_k with a subset of
+        its validated base's edges (``pruning._graph``; tests/test_graph_kernels.py compares
+        it with the checked construction). The arrays are made read-only."""
+        g = object.__new__(cls)
+        for name, arr in (("positions", positions), ("edges", edges), ("active", active)):
+            arr.setflags(write=False)
+            object.__setattr__(g, name, arr)
+        object.__setattr__(g, "kind", kind)
+        return g
+
     @cached_property
     def _csr(self) -> tuple[IntArray, IntArray]:
         """CSR adjacency ``(indptr, indices)`` with each row's neighbours sorted."""

@@ -297,9 +297,9 @@ def _surviving(base: Graph, alive: BoolArray) -> Graph:
             base.edges, alive, base.positions, SMALL, PRIM
         )
         if done:
-            if ncomp > 1:
-                sub = np.concatenate([sub, np.flatnonzero(alive)[extra]])
-            return _graph(base, sub, alive)
+            if ncomp > 1:  # the rows Graph() would make of sub and the join's pairs
+                sub = jit.compiled_graph().joined(sub, np.flatnonzero(alive)[extra])
+            return _graph(base, sub, alive, True)
     idx = np.flatnonzero(alive)
     sub = base.edges[alive[base.edges].all(axis=1)]
     local = np.searchsorted(idx, sub)
@@ -314,11 +314,18 @@ def _surviving(base: Graph, alive: BoolArray) -> Graph:
         if extra.shape[0] != ncomp - 1:  # points dropped by Qhull (duplicates): use all pairs
             extra = _join_components(pts, labels, ncomp, _all_pairs(idx.size))
         sub = np.concatenate([sub, idx[extra]])
-    return _graph(base, sub, alive)
+    return _graph(base, sub, alive, ncomp <= 1)
 
 
-def _graph(base: Graph, edges: IntArray, alive: BoolArray) -> Graph:
-    g = Graph(base.positions, edges, alive, "dynamic")
+def _graph(base: Graph, edges: IntArray, alive: BoolArray, kept: bool) -> Graph:
+    """G_k on ``alive`` with ``edges``; ``kept``: they already are what Graph() would make
+    of them (the base's own edges between survivors, in the base's order, which are unique
+    rows i < j in lexicographic order, with the join's pairs merged in by ``joined``), so the
+    checks and copies are skipped."""
+    if kept and edges.dtype == np.int64 and alive.dtype == np.bool_:
+        g = Graph._canonical(base.positions, edges, alive, "dynamic")
+    else:
+        g = Graph(base.positions, edges, alive, "dynamic")
     g.__dict__["xy"] = base.xy  # a copy of the base's positions: the same list of them
     return g
 

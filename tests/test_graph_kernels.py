@@ -99,6 +99,46 @@ def test_compiled_graph_is_numpys(seed: int, name: str, p: float) -> None:
         got, want = _both(mp, dynamic_graph, base, alive.astype(float), 0.5, [], 0)
     assert got.active.tobytes() == want.active.tobytes()
     assert got.edges.tobytes() == want.edges.tobytes() and got.edges.shape == want.edges.shape
+    for g in (got, want):  # built unchecked when no join was needed: what the checks make
+        _is_checked(g)
+
+
+def _is_checked(g: Graph) -> None:
+    """g's arrays are those the checked construction makes of them, read-only, same types."""
+    ref = Graph(g.positions, g.edges, g.active, g.kind)
+    for name in ("positions", "edges", "active"):
+        a, b = getattr(g, name), getattr(ref, name)
+        assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes()
+        assert not a.flags.writeable and a.flags.c_contiguous
+
+
+def test_unchecked_graph_of_kept_edges_is_the_checked_one() -> None:
+    # with and without joins, on the paper's bases: the unchecked path is the one taken
+    rng = np.random.default_rng(5)
+    unchecked = 0
+    made: list[bool] = []
+    real = Graph._canonical
+
+    def counted(*a):  # type: ignore[no-untyped-def]
+        made.append(True)
+        return real(*a)
+
+    for name in ("paper-hex", "paper-sq"):
+        base = BASES[name]
+        for p in (0.02, 0.3, 0.95, 1.0):
+            for _ in range(5):
+                alive = _alive(base, rng, p)
+                for on in (True, False):
+                    with pytest.MonkeyPatch.context() as mp:
+                        mp.setattr(jit, "started", lambda on=on: on)
+                        made.clear()
+                        mp.setattr(Graph, "_canonical", counted)
+                        pruning._LAST.clear()
+                        g = dynamic_graph(base, alive.astype(float), 0.5, [], 0)
+                    _is_checked(g)
+                    assert g.is_connected()
+                    unchecked += bool(made)
+    assert 0 < unchecked < 80  # both paths taken
 
 
 def test_compiled_join_decides_or_hands_back() -> None:
@@ -183,3 +223,23 @@ def test_compiled_csr_is_numpys(seed: int, name: str, p: float) -> None:
             got, want = _both(mp, lambda h: Graph(h.positions, h.edges, h.active, "x")._csr, graph)
         for a, b in zip(got, want, strict=True):
             assert a.dtype == b.dtype and a.tolist() == b.tolist()
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(0, 6))
+def test_joined_is_the_checked_construction(seed: int, k: int) -> None:
+    # a base's edges between survivors plus join pairs (either way round, any order, one
+    # repeated): the rows Graph() makes of their concatenation
+    rng = np.random.default_rng(seed)
+    base = BASES["paper-hex"]
+    alive = _alive(base, rng, 0.4)
+    sub = base.edges[alive[base.edges].all(axis=1)]
+    idx = np.flatnonzero(alive)
+    extra = rng.choice(idx, (k, 2)) if len(idx) > 1 else np.zeros((0, 2), np.int64)
+    extra = extra[extra[:, 0] != extra[:, 1]]
+    if len(extra):
+        extra = np.concatenate([extra, extra[:1, ::-1]])
+    both = np.concatenate([sub, extra]).astype(np.int64)
+    want = Graph(base.positions, both, np.ones(len(base.positions), bool), "x").edges
+    got = K.joined(sub, extra.astype(np.int64))
+    assert got.dtype == want.dtype and got.shape == want.shape and got.tobytes() == want.tobytes()
