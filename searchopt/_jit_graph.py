@@ -324,3 +324,98 @@ def joined(sub: Array, extra: Array) -> Array:
             out[m, 0], out[m, 1] = a, b
             m += 1
     return out[:m].copy()
+
+
+@numba.njit(cache=True)
+def prune_mass(
+    pts: Array,
+    part_w: Array,
+    lo_x: float,
+    lo_y: float,
+    side: float,
+    nbx: int,
+    nby: int,
+    ptr: Array,
+    vert: Array,
+    vx: Array,
+    vy: Array,
+    rr: float,
+    margin: float,
+    inc_ptr: Array,
+    inc_idx: Array,
+    inc_data: Array,
+    cell_w: Array,
+    cell_terms: Array,
+    act: Array,
+    active: Array,
+    keep: Array,
+    threshold: float,
+    min_vertices: int,
+) -> tuple[int, Array, Array]:
+    """``pruning.pruning_mass`` after its bin table: (status, mass, slack); status 0: mass is
+    the answer; 1: vertex_mass is (a negative weight, a pair within the margin, a mass the
+    bound cannot decide that is not order free); 2: the min_vertices largest must be checked
+    on (mass, slack). The same doubles in the same order: scipy's CSR product (a running sum
+    from 0.0 per row, the stored order), bincount's running sums, then mass + particles."""
+    nv = len(active)
+    mass = np.zeros(nv)
+    terms = np.zeros(nv)
+    none = np.zeros(0)
+    for i in range(len(cell_w)):
+        if cell_w[i] < 0:
+            return 1, none, none
+    for i in range(len(part_w)):
+        if part_w[i] < 0:
+            return 1, none, none
+    for i in range(len(act)):
+        terms[act[i]] = cell_terms[i]
+    nonzero = False
+    for i in range(len(cell_w)):
+        nonzero = nonzero or cell_w[i] != 0
+    if nonzero:  # else 0.0, the product's every sum
+        for i in range(len(act)):
+            s = 0.0
+            for t in range(inc_ptr[i], inc_ptr[i + 1]):
+                s += inc_data[t] * cell_w[inc_idx[t]]
+            mass[act[i]] = s
+    vi, pj = np.zeros(0, np.int64), np.zeros(0, np.int64)
+    if len(pts):
+        ok, vi, pj = vertex_pairs(pts, lo_x, lo_y, side, nbx, nby, ptr, vert, vx, vy, rr, margin)
+        if not ok:
+            return 1, none, none
+        b = np.zeros(len(act))
+        c = np.zeros(len(act), np.int64)
+        for t in range(len(vi)):
+            b[vi[t]] += part_w[pj[t]]
+            c[vi[t]] += 1
+        for i in range(len(act)):
+            mass[act[i]] = mass[act[i]] + b[i]
+            terms[act[i]] = terms[act[i]] + c[i]
+    slack = np.empty(nv)
+    for v in range(nv):
+        slack[v] = 4.0 * terms[v] * 2.0**-53 * mass[v]
+    free = active.copy()
+    for i in range(len(keep)):
+        free[keep[i]] = False
+    n_unsure = 0
+    unsure = np.empty(len(act), np.int64)
+    for i in range(len(act)):
+        v = act[i]
+        sure = (mass[v] - slack[v] >= threshold) or (mass[v] + slack[v] < threshold)
+        if free[v] and not sure:
+            unsure[n_unsure] = i
+            n_unsure += 1
+    if n_unsure:
+        pw = np.empty(len(pj))
+        for t in range(len(pj)):
+            pw[t] = part_w[pj[t]]
+        if not order_free(inc_ptr, inc_idx, cell_w, vi, pw, unsure[:n_unsure], len(act)):
+            return 1, none, none
+    alive = np.empty(nv, np.bool_)
+    for v in range(nv):
+        alive[v] = active[v] and mass[v] >= threshold
+    for i in range(len(keep)):  # kept whatever their mass
+        alive[keep[i]] = True
+    if alive.sum() < min_vertices and len(act) > min_vertices:
+        return 2, mass, slack
+    return 0, mass, slack

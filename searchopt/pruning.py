@@ -9,7 +9,7 @@ Positions stay the base's, so vertex indices are stable and only ``active`` chan
 from __future__ import annotations
 
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -71,7 +71,12 @@ def pruning_mass(
         pts, w = np.concatenate([cells, parts]), np.concatenate([cell_w, part_w])
         return vertex_mass(graph, pts, w, r_for)
 
-    if act.size == 0 or r_for <= 0 or (cell_w < 0).any() or (part_w < 0).any():
+    if act.size == 0 or r_for <= 0:
+        return exact()
+    if jit.started():  # the same doubles and decisions in one pass (searchopt._jit_graph)
+        args = (cells, cell_w, parts, part_w, r_for, threshold, keep, min_vertices)
+        return _compiled_mass(graph, *args, exact)
+    if (cell_w < 0).any() or (part_w < 0).any():
         return exact()
     inc, bins = _cell_incidence(graph, cells, r_for)
     mass = np.zeros(graph.positions.shape[0])
@@ -99,11 +104,72 @@ def pruning_mass(
     alive = graph.active & (mass >= threshold)
     alive[np.asarray(keep, np.int64)] = True
     if alive.sum() < min_vertices and act.size > min_vertices:
-        order = act[np.argsort(-mass[act], kind="stable")]
-        top, rest = order[:min_vertices], order[min_vertices:]
-        if not (mass - slack)[top].min() > (mass + slack)[rest].max():  # the largest: clear cut
-            return exact()
+        return _largest_clear(act, mass, slack, min_vertices, exact)
     return mass
+
+
+def _largest_clear(
+    act: IntArray,
+    mass: FloatArray,
+    slack: FloatArray,
+    min_vertices: int,
+    exact: Callable[[], FloatArray],
+) -> FloatArray:
+    """mass when its min_vertices largest are a clear cut whatever the rounding, else exact()."""
+    order = act[np.argsort(-mass[act], kind="stable")]
+    top, rest = order[:min_vertices], order[min_vertices:]
+    if not (mass - slack)[top].min() > (mass + slack)[rest].max():
+        return exact()
+    return mass
+
+
+def _compiled_mass(
+    graph: Graph,
+    cells: FloatArray,
+    cell_w: FloatArray,
+    parts: FloatArray,
+    part_w: FloatArray,
+    r_for: float,
+    threshold: float,
+    keep: Sequence[int],
+    min_vertices: int,
+    exact: Callable[[], FloatArray],
+) -> FloatArray:
+    """pruning_mass's numpy steps after the bin table in one compiled call (``prune_mass``):
+    the same product, sums, bound and decisions, so the same mass or the same fallback."""
+    inc, bins = _cell_incidence(graph, cells, r_for)
+    act = np.flatnonzero(graph.active)
+    status, mass, slack = jit.compiled_graph().prune_mass(
+        np.ascontiguousarray(parts, float).reshape(-1, 2),
+        np.ascontiguousarray(part_w, float),
+        bins.lo[0],
+        bins.lo[1],
+        bins.side,
+        int(bins.shape[0]),
+        int(bins.shape[1]),
+        bins.ptr,
+        bins.vert,
+        bins.x,
+        bins.y,
+        bins.r * bins.r,
+        bins.margin,
+        inc.indptr,
+        inc.indices,
+        inc.data,
+        np.ascontiguousarray(cell_w, float),
+        bins.cell_terms,
+        act,
+        graph.active,
+        np.asarray(keep, np.int64),
+        threshold,
+        min_vertices,
+    )
+    if status == 1:
+        return exact()
+    if status == 2:
+        return _largest_clear(act, mass, slack, min_vertices, exact)
+    out: FloatArray = mass
+    return out
 
 
 def _order_free(inc: Any, cell_w: FloatArray, vi: IntArray, pw: FloatArray, u: IntArray) -> bool:

@@ -189,6 +189,21 @@ def test_compiled_pruning_mass_is_numpys(seed: int, n_parts: int, min_v: int) ->
         assert got.tobytes() == want.tobytes()
 
 
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.integers(1, 6), st.booleans())
+def test_compiled_pruning_mass_on_ties_and_zero_cells(seed: int, k: int, cells_on: bool) -> None:
+    # equal particle weights and a threshold of k of them (the paper's tie: the bound cannot
+    # decide, the order-free test does), the cells' mass all zero or not, a negative weight
+    rng = np.random.default_rng(seed)
+    g, cells, cw, parts, pw = mass_inputs(rng, 300, R_FOR)
+    cw = cw if cells_on else np.zeros_like(cw)
+    pw = np.full(len(pw), 1 / 1500)
+    for w, t in [(pw, k / 1500), (pw, k * (1 / 1500)), (np.where(pw == pw[0], -pw, pw), 0.01)]:
+        with pytest.MonkeyPatch.context() as mp:
+            got, want = _both(mp, pruning_mass, g, cells, cw, parts, w, R_FOR, t, [0, 0], 12)
+        assert got.tobytes() == want.tobytes()
+
+
 @settings(max_examples=200, deadline=None)
 @given(st.integers(0, 2**31 - 1), st.booleans())
 def test_compiled_order_free_is_numpys(seed: int, nan: bool) -> None:
