@@ -22,11 +22,20 @@ def _compiled(f: Any) -> Any:
 
 @_compiled
 def segment_particles(
-    ends: Array, r: float, thr: float, x: Array, y: Array, ids: Array
+    ends: Array, r: float, thr: float, pos: Array, part_w: Array, offset: int
 ) -> tuple[Array, Array]:
-    """CSR (ptr, ids) of the points (x, y) (ids[j] their element ids, ascending in j) within
-    FOR(P) of each segment ends[i] = (x0, y0, x1, y1), ids ascending; thr = (r + TOL)^2."""
-    n = len(x)
+    """CSR (ptr, ids) of the live particles (part_w > 0; at positions pos, (n, 2)) within FOR(P)
+    of each segment ends[i] = (x0, y0, x1, y1), ids ascending (offset + particle index: the
+    element ids); thr = (r + TOL)^2."""
+    n = 0
+    for j in range(len(part_w)):
+        n += part_w[j] > 0
+    x, y, ids = np.empty(n), np.empty(n), np.empty(n, np.int64)
+    n = 0
+    for j in range(len(part_w)):
+        if part_w[j] > 0:
+            x[n], y[n], ids[n] = pos[j, 0], pos[j, 1], offset + j
+            n += 1
     ptr = np.zeros(len(ends) + 1, np.int64)
     out = np.empty(max(16, 4 * n), np.int64)
     if n == 0:

@@ -61,27 +61,24 @@ def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
     """(node -> segments CSR, cells CSR, particles CSR) of every flown segment."""
     keys, occ, first = flown_segments(pr)
     cells = _segment_cells(pr, keys)
-    cell_ptr = np.cumsum([0] + [len(c) for c in cells]).astype(np.int64)
-    cell_el = np.concatenate([np.zeros(0, np.int64), *cells]).astype(np.int64)
-    live = np.flatnonzero(pr.part_w > 0)
-    if not pr.n_epochs:
-        live = live[:0]
-    # take: the same rows, without numpy's slow fancy indexing of (n, 2) rows (~20x here)
-    x0 = pr.part_pos[0].take(live, axis=0) if pr.n_epochs else np.zeros((0, 2))
+    cell_ptr = np.zeros(len(cells) + 1, np.int64)
+    np.cumsum(np.fromiter(map(len, cells), np.int64, len(cells)), out=cell_ptr[1:])
+    cell_el = np.concatenate(cells).astype(np.int64, copy=False) if cells else cell_ptr[:0]
+    n_p = len(pr.part_w) if pr.n_epochs else 0
     r = pr.sensor.r_for
+    # epoch 0's live particles are read in the kernel (part_w > 0, in order)
     part_ptr, part_el = kernels.compiled_for().segment_particles(
         np.array(keys, float).reshape(-1, 4),
         r,
         within_sq(r),
-        np.ascontiguousarray(x0[:, 0]),
-        np.ascontiguousarray(x0[:, 1]),
-        (pr.n_cells + live).astype(np.int64),
+        pr.part_pos[0] if n_p else np.zeros((0, 2)),
+        np.ascontiguousarray(pr.part_w[:n_p], float),
+        pr.n_cells,
     )
-    g = np.array([o[0] for o in occ], np.int64)
-    s = np.array([o[1] for o in occ], np.int64)
-    order = np.argsort(g, kind="stable")
-    node_ptr = np.searchsorted(g[order], np.arange(first[-1] + 1))
-    return (node_ptr, s[order], first), cell_ptr, cell_el, part_ptr, part_el
+    # (node, segment) pairs come node by node (flown_segments): the nodes' CSR directly
+    occ_a = np.array(occ, np.int64).reshape(-1, 2)
+    node_ptr = np.searchsorted(occ_a[:, 0], np.arange(first[-1] + 1))
+    return (node_ptr, occ_a[:, 1].copy(), first), cell_ptr, cell_el, part_ptr, part_el
 
 
 def _routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
