@@ -419,3 +419,27 @@ def prune_mass(
     if alive.sum() < min_vertices and len(act) > min_vertices:
         return 2, mass, slack
     return 0, mass, slack
+
+
+@numba.njit(cache=True)
+def sub_km(
+    indptr: Array, indices: Array, b_indptr: Array, b_indices: Array, b_km: Array
+) -> tuple[Array, Array]:
+    """Per CSR entry v -> u of a subgraph, the value of the same entry of the base's CSR (a
+    row's few neighbours scanned), NaN where the base has no such edge (a join); and those
+    entries' rows (entry, v, u)."""
+    km = np.empty(len(indices))
+    miss = np.empty((len(indices), 3), np.int64)
+    m = 0
+    for v in range(len(indptr) - 1):
+        for t in range(indptr[v], indptr[v + 1]):
+            u = indices[t]
+            km[t] = np.nan
+            for s in range(b_indptr[v], b_indptr[v + 1]):
+                if b_indices[s] == u:
+                    km[t] = b_km[s]
+                    break
+            if km[t] != km[t]:
+                miss[m, 0], miss[m, 1], miss[m, 2] = t, v, u
+                m += 1
+    return km, miss[:m]

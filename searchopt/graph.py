@@ -8,6 +8,7 @@ Sections 2.6 / 3.1 step 1: base graphs with every point of ``R`` within ``r_for`
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
@@ -129,6 +130,11 @@ class Graph:
         """Rebuild a graph from :meth:`to_dict` output."""
         pos = np.array(d["positions"], dtype=np.float64).reshape(-1, 2)
         return cls(pos, np.array(d["edges"], dtype=np.int64), np.array(d["active"]), d["kind"])
+
+
+# a G_k -> its base lattice (weakly both ways: G_k's edges are the base's between survivors,
+# plus the join's; routes._adjacency_km reads the base's edge lengths)
+SUBGRAPH_OF: weakref.WeakKeyDictionary[Graph, weakref.ref[Graph]] = weakref.WeakKeyDictionary()
 
 
 def _n_components(n: int, edges: IntArray) -> tuple[int, IntArray]:

@@ -19,7 +19,7 @@ from scipy.sparse.csgraph import minimum_spanning_tree
 from scipy.spatial import Delaunay, QhullError, cKDTree
 
 from . import jit
-from .graph import BoolArray, FloatArray, Graph, IntArray, _n_components
+from .graph import SUBGRAPH_OF, BoolArray, FloatArray, Graph, IntArray, _n_components
 
 
 def vertex_mass(
@@ -393,6 +393,7 @@ def _graph(base: Graph, edges: IntArray, alive: BoolArray, kept: bool) -> Graph:
     else:
         g = Graph(base.positions, edges, alive, "dynamic")
     g.__dict__["xy"] = base.xy  # a copy of the base's positions: the same list of them
+    SUBGRAPH_OF[g] = weakref.ref(base)  # its edge lengths are the base's (routes.py)
     return g
 
 

@@ -20,7 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import jit
-from .graph import Graph
+from .graph import SUBGRAPH_OF, Graph
 
 Array = np.ndarray
 EPOCH_EPS = 1e-9  # an epoch exactly at an edge's end belongs to the next edge
@@ -303,30 +303,51 @@ def _adjacency_km(graph: Graph) -> Array:
     """|q - p| of every CSR entry p -> q of the graph (:func:`_edge_km`'s doubles), per graph.
 
     Remembered by vertex pair per list of positions (``graph.xy``, which every G_k shares with
-    its base lattice): a new G_k looks its edges up instead of building coordinate keys.
+    its base lattice): a new G_k looks its edges up instead of building coordinate keys; once
+    numba is started, a G_k that knows its base (``pruning._graph``) reads its base edges' in
+    one compiled pass (``_jit_graph.sub_km``) and looks up only its join's.
     """
     km = _ADJ_KM.get(graph)
     if km is None:
-        xy = graph.xy
-        entry = _PAIR_KM.get(id(xy))
-        if entry is None or entry[0] is not xy:
-            if len(_PAIR_KM) > 64:
-                _PAIR_KM.clear()
-            entry = _PAIR_KM[id(xy)] = (xy, {})  # holds xy: its id is not reused
-        memo = entry[1]
-        if len(memo) > 100_000:  # a bound, as _EDGE_KM's
-            memo.clear()
-        indptr, indices = graph._csr
-        n = len(xy)
-        src = np.repeat(np.arange(n), np.diff(indptr))
-        keys = (src * n + indices).tolist()
-        vals = list(map(memo.get, keys))
-        if None in vals:
-            for i, (k, v, u) in enumerate(zip(keys, src.tolist(), indices.tolist(), strict=True)):
-                if vals[i] is None:
-                    vals[i] = memo[k] = _edge_km(*xy[v], *xy[u])
-        km = _ADJ_KM[graph] = np.array(vals, float)
+        ref = SUBGRAPH_OF.get(graph)
+        base = None if ref is None else ref()
+        if base is not None and jit.started():
+            b_ptr, b_idx = base._csr
+            km, miss = jit.compiled_graph().sub_km(*graph._csr, b_ptr, b_idx, _adjacency_km(base))
+            if len(miss):  # the join's edges
+                xy, memo = graph.xy, _pair_memo(graph)
+                for t, v, u in miss.tolist():
+                    d = memo.get(v * len(xy) + u)
+                    if d is None:
+                        d = memo[v * len(xy) + u] = _edge_km(*xy[v], *xy[u])
+                    km[t] = d
+        else:
+            indptr, indices = graph._csr
+            n = len(graph.xy)
+            keys = (np.repeat(np.arange(n), np.diff(indptr)) * n + indices).tolist()
+            memo = _pair_memo(graph)
+            vals = list(map(memo.get, keys))
+            if None in vals:
+                xy = graph.xy
+                for i, k in enumerate(keys):
+                    if vals[i] is None:
+                        vals[i] = memo[k] = _edge_km(*xy[k // n], *xy[k % n])
+            km = np.array(vals, float)
+        _ADJ_KM[graph] = km
     return km
+
+
+def _pair_memo(graph: Graph) -> dict[int, float]:
+    """:func:`_edge_km` by vertex pair key v * V + u, per list of positions (``graph.xy``)."""
+    xy = graph.xy
+    entry = _PAIR_KM.get(id(xy))
+    if entry is None or entry[0] is not xy:
+        if len(_PAIR_KM) > 64:
+            _PAIR_KM.clear()
+        entry = _PAIR_KM[id(xy)] = (xy, {})  # holds xy: its id is not reused
+    if len(entry[1]) > 100_000:  # a bound, as _EDGE_KM's
+        entry[1].clear()
+    return entry[1]
 
 
 def _compiled_tree(

@@ -258,3 +258,30 @@ def test_joined_is_the_checked_construction(seed: int, k: int) -> None:
     want = Graph(base.positions, both, np.ones(len(base.positions), bool), "x").edges
     got = K.joined(sub, extra.astype(np.int64))
     assert got.dtype == want.dtype and got.shape == want.shape and got.tobytes() == want.tobytes()
+
+
+def test_subgraph_edge_lengths_are_the_looked_up_ones() -> None:
+    # a G_k's edge lengths read from its base's CSR (the join's looked up) are the doubles
+    # looked up pair by pair, on the paper's lattices, joins and all
+    from searchopt import routes
+
+    rng = np.random.default_rng(11)
+    joins = 0
+    for name in ("paper-hex", "paper-sq"):
+        base = BASES[name]
+        for p in (0.02, 0.1, 0.3, 0.9):
+            for _ in range(4):
+                alive = _alive(base, rng, p)
+                pruning._LAST.clear()
+                g = dynamic_graph(base, alive.astype(float), 0.5, [], 0)
+                assert routes.SUBGRAPH_OF[g]() is base
+                routes._ADJ_KM.clear()
+                got = routes._adjacency_km(g)
+                with pytest.MonkeyPatch.context() as mp:
+                    mp.setattr(jit, "started", lambda: False)
+                    routes._ADJ_KM.clear()
+                    routes._PAIR_KM.clear()
+                    want = routes._adjacency_km(g)
+                assert got.dtype == want.dtype and got.tobytes() == want.tobytes()
+                joins += len(g.edges) > int(alive[base.edges].all(axis=1).sum())
+    assert joins > 0
