@@ -14,9 +14,10 @@ from typing import Any
 
 import numpy as np
 
+from . import jit
 from .looks import _cached, _offsets, _ranges
 from .problem import HorizonProblem
-from .sensor import TOL, within
+from .sensor import TOL, within, within_sq
 
 Array = np.ndarray
 
@@ -139,10 +140,20 @@ def _segment_cells(pr: HorizonProblem, keys: list[tuple[float, ...]]) -> list[Ar
     if todo:
         if len(memo) + len(todo) > 20_000:
             memo.clear()
-        seg, sa, sb, lo, hi = _pieces(np.array(todo, float).reshape(-1, 4), r)
-        pi, el, pts = _box_cells(pr, lo, hi)
-        near = _near_pieces(pi, pts, sa, sb, r)
-        for k, c in zip(todo, _per_segment(seg[pi[near]], el[near], len(todo)), strict=True):
+        ends = np.array(todo, float).reshape(-1, 4)
+        if jit.started():  # the same cells by one compiled pass (searchopt._jit_forsets)
+            g = pr.grid
+            ptr, el = jit.compiled_forsets().segment_cells(
+                ends, r, within_sq(r), TOL, g.nx, g.ny, g.dx, g.dy
+            )
+            cut = ptr.tolist()
+            per = [el[a:b] for a, b in zip(cut[:-1], cut[1:], strict=True)]
+        else:
+            seg, sa, sb, lo, hi = _pieces(ends, r)
+            pi, el, pts = _box_cells(pr, lo, hi)
+            near = _near_pieces(pi, pts, sa, sb, r)
+            per = _per_segment(seg[pi[near]], el[near], len(todo))
+        for k, c in zip(todo, per, strict=True):
             c.setflags(write=False)
             memo[k] = c
     return [memo[k] for k in keys]

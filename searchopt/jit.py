@@ -49,3 +49,12 @@ def compiled_graph() -> ModuleType:
     from . import _jit_graph
 
     return _jit_graph
+
+
+@cache  # a dict lookup per call, not an import statement
+def compiled_forsets() -> ModuleType:
+    """The compiled cells inside FOR(P) of flown segments (``segment_cells``):
+    :mod:`._jit_forsets`."""
+    from . import _jit_forsets
+
+    return _jit_forsets

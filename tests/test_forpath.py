@@ -100,3 +100,32 @@ def test_route_rewards_read_both_spans(meet):
             mark[cells[s]] = mark[parts[s]] = True
         assert got[r] == p * float(u[mark].sum())  # the same doubles
     assert (got > 0).sum() > 6
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_segment_cells_compiled_are_numpys(seed, monkeypatch):
+    # the cells inside FOR(P) of new segments: the compiled pass and the numpy join give the
+    # same arrays, on random problems and on paper snapshots (segments from the UAV included,
+    # long ones cut in several pieces, ones leaving the region)
+    from searchopt import forsets, jit
+
+    rng = np.random.default_rng(seed)
+    if seed < 3:
+        pr = make_problem(seed, n_agents=3, n_particles=20, scale=1.0 + 0.5 * seed, horizon=3)
+    else:
+        sim = Simulator(load_scenario(scenario_path("paper")), "coupled", 4, seed)
+        for _ in range(1 + 5 * seed):
+            sim.step()
+        pr = snapshot(sim.world)
+    keys = forsets.flown_segments(pr)[0]
+    w, h = pr.grid.width, pr.grid.height
+    extra = rng.uniform([-0.2 * w, -0.2 * h] * 2, [1.2 * w, 1.2 * h] * 2, (30, 4))
+    keys = keys + [tuple(x) for x in extra.tolist()] + [keys[0]]
+    out = []
+    for on in (True, False):
+        monkeypatch.setattr(jit, "started", lambda on=on: on)
+        forsets._SEG_CELLS.clear()
+        out.append(forsets._segment_cells(pr, keys))
+    assert sum(len(c) for c in out[1]) > 50
+    for a, b in zip(*out, strict=True):
+        assert a.dtype == b.dtype and a.tobytes() == b.tobytes()
