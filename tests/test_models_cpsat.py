@@ -73,19 +73,19 @@ def test_integer_rows_only_without_t() -> None:
         ("paper-1a-h3-rate", True),  # 7 routes
         ("small-2a-h2-rate", True),  # 4 x 4 = 16 route combinations
         ("small-1a-h4-reward", True),  # 16 routes
-        ("paper-2a-h3-rate", False),  # 6 x 5 = 30
+        ("paper-2a-h3-rate", True),  # 6 x 5 = 30
         ("paper-4a-h3-rate", False),  # 6 x 5 x 6 x 3 = 540
         ("small-2a-h2-slew-rate", False),  # 16, but slew rows
         ("tiny-1a-h3-falloff-reward", False),  # 8, but varying P_D (OA rounds)
     ],
 )
 def test_eager_rows_rule(name: str, eager: bool) -> None:
-    """All rows in CP-SAT's LP at once only for constant P_D, no slew and at most 16 route
+    """All rows in CP-SAT's LP at once only for constant P_D, no slew and at most 32 route
     combinations (route counts by hand in the comments)."""
     pr = HorizonProblem.load(INST / f"{name}.json")
     md, be = _chain(pr, Budget(time_limit=30))
     combos = math.prod(len(pr.routes(a)) for a in range(pr.n_agents))
-    assert (combos <= cpsat.EAGER_COMBOS) == (name not in ("paper-2a-h3-rate", "paper-4a-h3-rate"))
+    assert (combos <= cpsat.EAGER_COMBOS) == (name != "paper-4a-h3-rate")
     assert cpsat.eager_rows(md) is eager and be.eager is eager
 
 
@@ -136,7 +136,8 @@ def test_route_phase_rule(name: str, phase: bool) -> None:
         ("small-2a-h1-reward", 0),
         ("small-1a-h2-rate", 1),  # one agent
         ("paper-1a-h3-rate", 1),  # the route phase's optimum is the hint
-        ("paper-2a-h3-rate", 1),  # rows lazily
+        ("paper-2a-h3-rate", 0),
+        ("paper-4a-h3-rate", 1),  # rows lazily
         ("small-2a-h2-slew-rate", 1),  # slew
     ],
 )
@@ -190,3 +191,50 @@ def test_inprocessing_on_and_off_prove_brute_forces_optimum(seed: int) -> None:
         assert all(s["inprocessing"] == float(on) for s in be.solves)
         assert res.status == "optimal" and close(res.objective, best), (on, res.objective, best)
         assert res.bound is not None and res.bound >= best * (1 - 1e-6)
+
+
+@pytest.mark.parametrize(
+    ("name", "cuts"),
+    [
+        ("paper-2a-h3-rate", False),  # all rows at once, two agents, no route phase
+        ("small-2a-h2-rate", False),
+        ("small-1a-h2-rate", False),  # one agent, horizon 2: no route phase
+        ("small-1a-h4-reward", True),  # route phase
+        ("paper-1a-h3-rate", True),
+        ("paper-4a-h3-rate", True),  # rows lazily
+        ("small-2a-h2-slew-rate", True),  # slew: rows lazily, route phase
+    ],
+)
+def test_root_cuts_rule(name: str, cuts: bool) -> None:
+    """CP-SAT's cuts are off exactly when every row is in the LP at once and no route phase
+    runs, in every solve of the chain (the phase's and the master's; read back from the
+    parameters CP-SAT ran with)."""
+    pr = HorizonProblem.load(INST / f"{name}.json")
+    budget = Budget(time_limit=60)
+    md, be = _chain(pr, budget)
+    assert be.root_cuts is (not be.eager or be.route_phase) is cuts
+    res = common.optimise(md, be, budget, "cpsat", 0.0)
+    assert res.status == "optimal"
+    assert [s["cut_level"] for s in be.solves] == [float(cuts)] * len(be.solves)
+
+
+@pytest.mark.parametrize("seed", SEEDS[:10])
+def test_cuts_on_and_off_prove_brute_forces_optimum(seed: int) -> None:
+    """The cut setting changes CP-SAT's LP, not the model: both prove brute force's optimum,
+    with rows lazily and at once."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr).objective
+    budget = Budget(time_limit=30)
+    for cuts in (True, False):
+        for eager in (True, False):
+            res, be = common.solve_exact(
+                pr,
+                budget,
+                "cpsat",
+                lambda md, start, cuts=cuts, eager=eager: cpsat.CpsatBackend(
+                    md, budget, md.encode(start), eager=eager, root_cuts=cuts
+                ),
+            )
+            assert all(s["cut_level"] == float(cuts) for s in be.solves)
+            assert res.status == "optimal" and close(res.objective, best), (cuts, res.objective)
+            assert res.bound is not None and res.bound >= best * (1 - 1e-6)

@@ -35,8 +35,9 @@ Array = np.ndarray
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 ROUTE_PHASE = 0.2  # at most this share of the first master's time for the route-fixed phase
 # all rows in CP-SAT's LP from the start (not lazily) up to this many route combinations (the
-# product of the agents' route counts), constant P_D and no slew rows (:class:`CpsatBackend`)
-EAGER_COMBOS = 16
+# product of the agents' route counts), constant P_D and no slew rows (:class:`CpsatBackend`);
+# fitted: paper-2a-h3-rate's 30 gain, paper-4a-h3-rate's 540 lose (:func:`eager_rows`)
+EAGER_COMBOS = 32
 PHASE_HORIZON = 3  # the route-fixed phase without slew: one agent, at least this horizon
 
 
@@ -92,6 +93,9 @@ class CpsatBackend:
     ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
     (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
 
+    ``root_cuts`` (default: :func:`default_root_cuts`): CP-SAT's cuts (``cut_level`` 1) or none
+    (0).
+
     ``inprocessing`` (default: :func:`sat_inprocessing`): CP-SAT's SAT inprocessing (probing,
     vivification and clause minimisation at the root) on or off.
 
@@ -111,18 +115,24 @@ class CpsatBackend:
         eager: bool | None = None,
         split: bool | None = None,
         inprocessing: bool | None = None,
+        root_cuts: bool | None = None,
     ) -> None:
         self.md, self.budget = md, budget
         self.eager = eager_rows(md) if eager is None else eager
         self.inprocessing = sat_inprocessing(md) if inprocessing is None else inprocessing
         # the route-fixed first phase (:meth:`_route_fixed`)
         self.route_phase = default_route_phase(md) if route_phase is None else route_phase
+        # decided before the phase runs (``route_phase`` is cleared once it has)
+        self.root_cuts = (
+            default_root_cuts(self.eager, self.route_phase) if root_cuts is None else root_cuts
+        )
         # the hint phase (CP-SAT walks the hint before its search) off with two or more agents,
         # all rows at once and no route phase: there the LP search's first dive found the
         # optimum, and the walk cost a quarter of CP-SAT's time (small-2a-h2-rate, ten seeds:
-        # deterministic time 0.046 -> 0.035; exact-tried.md, "sixth session"). It pays where
-        # the hint is a route phase's optimum (paper-1a-h3-rate: 0.065 -> 0.524 without it) and
-        # on the long searches (paper-2a-h3-rate: 0.50 -> 0.58)
+        # deterministic time 0.046 -> 0.035; exact-tried.md, "sixth session"; paper-2a-h3-rate
+        # with all rows, seeds 0-9: CPU 7.17 s with the walk, 5.09 without, eighth session). It
+        # pays where the hint is a route phase's optimum (paper-1a-h3-rate: 0.065 -> 0.524
+        # without it) and on the long searches with rows lazily (paper-4a-h3-rate)
         multi = md.problem.n_agents >= 2
         self.hint_limit = 0 if self.eager and multi and not self.route_phase else 1
         self.m = cp_model.CpModel()
@@ -310,6 +320,8 @@ class CpsatBackend:
             )
         p.add_lp_constraints_lazily = not self.eager
         p.use_sat_inprocessing = self.inprocessing
+        if not self.root_cuts:
+            p.cut_level = 0
         p.hint_conflict_limit = self.hint_limit
         p.relative_gap_limit = rel_gap
         p.absolute_gap_limit = abs_gap * self.S  # the objective is scaled by S
@@ -337,6 +349,7 @@ class CpsatBackend:
                 "branches": r.num_branches,
                 "lp_iterations": r.num_lp_iterations,
                 "inprocessing": float(sol.parameters.use_sat_inprocessing),
+                "cut_level": float(sol.parameters.cut_level),
             }
         )
         if st == cp_model.INFEASIBLE:
@@ -352,15 +365,32 @@ class CpsatBackend:
 def eager_rows(md: ModelData) -> bool:
     """Whether CP-SAT gets every row in its LP at once: constant P_D, no slew rows and at most
     :data:`EAGER_COMBOS` route combinations. With rows added lazily the root LP is solved 30-40
-    times as its violated rows come in (50 at a time); on these short searches one LP with all
-    rows costs less (the one-agent instances' CP-SAT deterministic time about halves). Where
-    the search is long (paper-2a-h3-rate's 30 combinations, 10^4 branches; paper-4a-h3-rate)
-    every node LP pays for the full row set, under slew for its thousands of slew rows, and
-    with varying P_D for re-solving each OA round (benchmarks/results/exact-tried.md, "CP-SAT
-    within 3x, sixth session")."""
+    times as its violated rows come in (50 at a time); on short searches one LP with all rows
+    costs less (the one-agent instances' CP-SAT deterministic time about halves; sixth
+    session). Without SAT inprocessing (:func:`sat_inprocessing`) paper-2a-h3-rate's search
+    (30 combinations) became short enough too: with all rows and no cuts
+    (:func:`default_root_cuts`) its CPU time over seeds 0-19 fell from 12.04 to 7.43 s, lower
+    in 19 of the 20 seeds. Where the search stays long (paper-4a-h3-rate's 540 combinations:
+    three times the CPU time with all rows, seeds 0-3), under slew for its thousands of slew
+    rows, and with varying P_D for re-solving each OA round, every node LP or round pays for
+    the full row set; the threshold between paper-2a and paper-4a is fitted
+    (benchmarks/results/exact-tried.md, "CP-SAT within 3x, eighth session (A)")."""
     if md.n_slew_rows or np.any(md.kind == T):
         return False
     return int(np.prod(np.bincount(md.leaf_agent).astype(float))) <= EAGER_COMBOS
+
+
+def default_root_cuts(eager: bool, route_phase: bool) -> bool:
+    """Whether CP-SAT adds its cuts (``cut_level`` 1): not when every row is in the LP at once
+    and no route phase runs. There the search is a hunt for the optimum (its proof is
+    immediate once found), and the cuts CP-SAT adds at the root changed which plans the LP
+    dives reach without shortening them: paper-2a-h3-rate with all rows, seeds 0-9, CPU 5.09 ->
+    3.73 s (deterministic time 2.93 -> 2.17); the cuts at the root are the ones that matter
+    (only_add_cuts_at_level_zero: the same 2.93). After a route phase the master is mostly the
+    proof and the cuts pay (small-1a-h4-reward, seeds 0-5: 1.41 -> 1.98 s without them). The
+    other instances without a phase and with all rows spent the same deterministic time either
+    way (fitted on paper-2a-h3-rate; exact-tried.md, "CP-SAT within 3x, eighth session (A)")."""
+    return not eager or route_phase
 
 
 def sat_inprocessing(md: ModelData) -> bool:
