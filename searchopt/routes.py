@@ -139,7 +139,7 @@ class RouteTree:
     def built_for(self, graph: Graph, agent: AgentState, horizon: int, step: float) -> bool:
         return (
             self.graph is graph
-            and self.agent == agent
+            and (self.agent is agent or self.agent == agent)  # snapshot hands the same one
             and self.horizon == horizon
             and self.step == step
         )

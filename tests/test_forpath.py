@@ -129,3 +129,31 @@ def test_segment_cells_compiled_are_numpys(seed, monkeypatch):
     assert sum(len(c) for c in out[1]) > 50
     for a, b in zip(*out, strict=True):
         assert a.dtype == b.dtype and a.tobytes() == b.tobytes()
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_compiled_flown_segments_are_flown_segments(seed):
+    # the segments (end points, order of first flight) and the nodes' CSR of them, against
+    # forsets.flown_segments: random problems, paper snapshots from t = 0 (every UAV at its
+    # base vertex: zero-length segments, shared by the agents), agents on one spot
+    from searchopt import forsets
+    from searchopt.planners import forpath
+
+    if seed < 3:
+        prs = [make_problem(seed, n_agents=3, n_particles=10, scale=1.0 + 0.5 * seed, horizon=3)]
+    else:
+        sim = Simulator(load_scenario(scenario_path("paper")), "coupled", 4, seed)
+        prs = [snapshot(sim.world)]
+        for _ in range(3 * seed):
+            sim.step()
+        prs.append(snapshot(sim.world))
+        twin = prs[-1].agents[:1] * 2 + prs[-1].agents[1:]  # two UAVs at one position
+        prs.append(replace(prs[-1], agents=twin, trees=()))
+    for pr in prs:
+        keys, occ, first = forsets.flown_segments(pr)
+        got_keys, (ptr, seg, got_first) = forpath._flown(pr)
+        assert got_keys == keys and got_first == first
+        assert all(type(x) is float for k in got_keys for x in k)
+        want_ptr = np.searchsorted([o[0] for o in occ], np.arange(first[-1] + 1))
+        assert ptr.tolist() == want_ptr.tolist()
+        assert seg.tolist() == [o[1] for o in occ]

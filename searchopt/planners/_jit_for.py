@@ -8,6 +8,7 @@ test. (A route's reward, from these sets, is ``_jit.route_rewards``: beside the 
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numba
@@ -101,3 +102,66 @@ def segment_particles(
         m += n_hit
         ptr[i + 1] = m
     return ptr, out[:m]
+
+
+@_compiled
+def _slot(table: Array, ends: Array, x0: float, y0: float, x1: float, y1: float) -> int:
+    """The table slot of the end points (x0, y0, x1, y1): the one holding equal floats (==, as
+    a tuple of Python floats compares), else the empty one (-1) where they go."""
+    mask = len(table) - 1
+    h = 0
+    for c in (x0, y0, x1, y1):  # equal floats (-0.0 and 0.0 too) hash alike; km / 4096 bins
+        h = h * 1000003 + int(math.floor(c * 4096.0))
+    i = (h ^ (h >> 17)) & mask
+    while True:
+        s = table[i]
+        if s < 0 or (
+            ends[s, 0] == x0 and ends[s, 1] == y0 and ends[s, 2] == x1 and ends[s, 3] == y1
+        ):
+            return i
+        i = (i + 1) & mask
+
+
+@_compiled
+def flown(
+    pos: Array, at: Array, com_ptr: Array, com: Array, edges: Array, first: Array
+) -> tuple[Array, Array, Array]:
+    """``forsets.flown_segments`` with the nodes' CSR of ``forpath._segments``: (ends of the
+    distinct segments in order of first flight, (n, 4); node -> segments CSR (ptr, segment)).
+    Agent a flies from at[a] through its committed vertices com[com_ptr[a]:com_ptr[a + 1]]
+    (node first[a]), then node first[a] + n its last edge edges[first[a] + n] (pos: the
+    vertices' positions). Segments are the same when their end points are equal floats."""
+    n_occ = len(edges) - (len(first) - 1) + len(com)  # each agent: its nodes but the root,
+    ends = np.empty((n_occ, 4))  # and one segment per committed vertex
+    seg = np.empty(n_occ, np.int64)
+    ptr = np.zeros(len(edges) + 1, np.int64)
+    size = 16
+    while size < 4 * n_occ:
+        size *= 2
+    table = np.full(size, -1, np.int64)
+    n_seg, m = 0, 0
+    for a in range(len(first) - 1):
+        px, py = at[a, 0], at[a, 1]
+        for t in range(com_ptr[a], com_ptr[a + 1]):
+            qx, qy = pos[com[t], 0], pos[com[t], 1]
+            i = _slot(table, ends, px, py, qx, qy)
+            if table[i] < 0:
+                table[i] = n_seg
+                ends[n_seg, 0], ends[n_seg, 1], ends[n_seg, 2], ends[n_seg, 3] = px, py, qx, qy
+                n_seg += 1
+            seg[m] = table[i]
+            m += 1
+            px, py = qx, qy
+        ptr[first[a] + 1] = m
+        for g in range(first[a] + 1, first[a + 1]):
+            u, v = edges[g, 0], edges[g, 1]
+            x0, y0, x1, y1 = pos[u, 0], pos[u, 1], pos[v, 0], pos[v, 1]
+            i = _slot(table, ends, x0, y0, x1, y1)
+            if table[i] < 0:
+                table[i] = n_seg
+                ends[n_seg, 0], ends[n_seg, 1], ends[n_seg, 2], ends[n_seg, 3] = x0, y0, x1, y1
+                n_seg += 1
+            seg[m] = table[i]
+            m += 1
+            ptr[g + 1] = m
+    return ends[:n_seg].copy(), ptr, seg[:m].copy()

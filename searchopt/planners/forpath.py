@@ -11,11 +11,12 @@ both on random and paper problems).
 
 from __future__ import annotations
 
+from itertools import accumulate, chain
 from typing import Any
 
 import numpy as np
 
-from ..forsets import _segment_cells, flown_segments
+from ..forsets import _segment_cells
 from ..looks import _cached
 from ..problem import HorizonProblem
 from ..sensor import within_sq
@@ -59,7 +60,7 @@ def for_routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
 
 def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
     """(node -> segments CSR, cells CSR, particles CSR) of every flown segment."""
-    keys, occ, first = flown_segments(pr)
+    keys, nodes = _flown(pr)
     cells = _segment_cells(pr, keys)
     cell_ptr = np.zeros(len(cells) + 1, np.int64)
     np.cumsum(np.fromiter(map(len, cells), np.int64, len(cells)), out=cell_ptr[1:])
@@ -75,10 +76,25 @@ def _segments(pr: HorizonProblem) -> tuple[Any, ...]:
         np.ascontiguousarray(pr.part_w[:n_p], float),
         pr.n_cells,
     )
-    # (node, segment) pairs come node by node (flown_segments): the nodes' CSR directly
-    occ_a = np.array(occ, np.int64).reshape(-1, 2)
-    node_ptr = np.searchsorted(occ_a[:, 0], np.arange(first[-1] + 1))
-    return (node_ptr, occ_a[:, 1].copy(), first), cell_ptr, cell_el, part_ptr, part_el
+    return nodes, cell_ptr, cell_el, part_ptr, part_el
+
+
+def _flown(pr: HorizonProblem) -> tuple[list[tuple[float, ...]], tuple[Array, Array, list[int]]]:
+    """``flown_segments``' segments (their end points, in order of first flight) and the
+    nodes' CSR of them with each agent's first global node id, by one compiled pass
+    (``_jit_for.flown``; tests/test_forpath.py compares the two)."""
+    trees, agents = pr.trees, pr.agents
+    first = [0, *accumulate(len(t.rows.edges) for t in trees)]
+    com = [ag.committed for ag in agents]
+    ends, node_ptr, node_seg = kernels.compiled_for().flown(
+        pr.graph.positions,
+        np.array([ag.position for ag in agents], float).reshape(-1, 2),
+        np.array([0, *accumulate(map(len, com))], np.int64),
+        np.fromiter(chain.from_iterable(com), np.int64),
+        np.concatenate([t.rows.edges for t in trees]).astype(np.int64, copy=False),
+        np.array(first, np.int64),
+    )
+    return list(map(tuple, ends.tolist())), (node_ptr, node_seg, first)
 
 
 def _routes(pr: HorizonProblem, a: int, own: bool) -> tuple[Array, Array]:
