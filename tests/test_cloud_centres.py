@@ -107,3 +107,17 @@ def test_particle_boxes_are_the_least_and_greatest_positions(pr):
         cc, box = centres_and_boxes(q)
         np.testing.assert_array_equal(box, want)
         np.testing.assert_array_equal(cc, ref_cloud_centres(q))
+
+
+@pytest.mark.skipif(not kernels.AVAILABLE, reason="numba is not installed")
+@pytest.mark.parametrize("seed", range(4))
+def test_cloud_centres_of_long_runs(seed):
+    # runs longer than numpy's pairwise blocks (128, halved above): the weight totals as
+    # numpy's sum, the weights spread over many orders of magnitude so that the order shows
+    pr = make_problem(seed, n_particles=1400 + 300 * seed)
+    n = len(pr.part_w)
+    rng = np.random.default_rng(seed)
+    runs = np.sort(rng.integers(0, 1 + seed, n))
+    w = pr.part_w * 10.0 ** rng.uniform(-8, 8, n)
+    q = replace(pr, part_w=w, part_track=runs, part_pos=pr.part_pos[:2])
+    np.testing.assert_array_equal(cloud_centres(q), ref_cloud_centres(q))

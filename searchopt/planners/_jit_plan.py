@@ -23,8 +23,8 @@ from typing import Any
 import numba
 import numpy as np
 
-from ._jit import apply_all, greedy_into, improve_from, route_rewards
-from ._jit_tasks import path_tasks
+from ._jit import _pairwise, apply_all, greedy_into, improve_from, route_rewards
+from ._jit_tasks import cloud_sums, path_tasks
 
 Array = np.ndarray
 
@@ -136,6 +136,35 @@ def agent_step(
     return r, False, aims, choice
 
 
+@numba.njit(cache=True)
+def cloud_runs(pos: Array, w: Array, track: Array, box: Array) -> tuple[bool, Array]:
+    """``pathtasks.centres_and_boxes``' loop over the tracks in one call: (the tracks are runs
+    of particles, the cloud centres (epoch, track, 2)), box filled (``cloud_sums``). Each
+    track's sums over its weight total, numpy's ``w[lo:hi].sum()``: its pairwise sum
+    (``_jit._pairwise``); a track of total 0 keeps zeros. Not runs (a track id below the one
+    before): (False, nothing computed)."""
+    n = len(track)
+    n_t = 1 if n else 0
+    for i in range(1, n):
+        if track[i] < track[i - 1]:
+            return False, np.zeros((pos.shape[0], 0, 2))
+        n_t += track[i] != track[i - 1]
+    out = np.zeros((pos.shape[0], n_t, 2))
+    ids = np.arange(n)
+    lo, j = 0, 0
+    for i in range(1, n + 1):
+        if i < n and track[i] == track[i - 1]:
+            continue
+        total = _pairwise(w, ids, lo, i - lo)
+        sums = cloud_sums(pos, w, lo, i, box)
+        if total > 0:
+            for e in range(pos.shape[0]):
+                out[e, j, 0] = sums[e, 0] / total
+                out[e, j, 1] = sums[e, 1] / total
+        lo, j = i, j + 1
+    return True, out
+
+
 def _drop_stale(kernels: tuple[Any, ...]) -> None:
     """Empty the disk cache of ``kernels`` when the sources compiled into them changed."""
     here = Path(__file__)
@@ -152,4 +181,4 @@ def _drop_stale(kernels: tuple[Any, ...]) -> None:
             pass
 
 
-_drop_stale((agent_step,))
+_drop_stale((agent_step, cloud_runs))

@@ -111,20 +111,14 @@ def centres_and_boxes(pr: HorizonProblem) -> tuple[Array, Array]:
     least and greatest position (``part_pos.min(0)``, ``.max(0)``), from the sums' reads."""
     pos = np.ascontiguousarray(pr.part_pos, float)
     track = pr.part_track
-    runs = len(track) < 2 or bool((track[1:] >= track[:-1]).all())
-    if not runs or "cloud_centres" in vars(pr) or len(pr.part_w) == 0 or pr.part_w.sum() <= 0:
-        if pr.n_epochs == 0:
-            return pr.cloud_centres, np.zeros((2, len(pr.part_w), 2))
-        return pr.cloud_centres, np.stack([pos.min(0), pos.max(0)])
-    # the runs of the sorted tracks: np.unique and searchsorted's bounds, without a sort
-    bounds = [0, *(np.flatnonzero(track[1:] != track[:-1]) + 1).tolist(), len(track)]
-    out = np.zeros((pr.n_epochs, len(bounds) - 1, 2))
-    box = np.empty((2, len(track), 2))
-    w = np.ascontiguousarray(pr.part_w, float)
-    for j in range(len(bounds) - 1):
-        lo, hi = bounds[j], bounds[j + 1]
-        total = pr.part_w[lo:hi].sum()
-        sums = kernels.compiled_tasks().cloud_sums(pos, w, lo, hi, box)
-        if total > 0:  # as HorizonProblem.cloud_centres: the sums over the weights' sum
-            out[:, j] = sums / total
-    return out, box
+    if "cloud_centres" not in vars(pr) and len(pr.part_w) and pr.part_w.sum() > 0:
+        box = np.empty((2, len(track), 2))
+        w = np.ascontiguousarray(pr.part_w, float)
+        # per run of the sorted tracks (np.unique's order) the sums over the weights' sum, as
+        # HorizonProblem.cloud_centres, in one compiled call (``_jit_plan.cloud_runs``)
+        runs, out = kernels.compiled_plan().cloud_runs(pos, w, np.ascontiguousarray(track), box)
+        if runs:
+            return out, box
+    if pr.n_epochs == 0:
+        return pr.cloud_centres, np.zeros((2, len(pr.part_w), 2))
+    return pr.cloud_centres, np.stack([pos.min(0), pos.max(0)])
