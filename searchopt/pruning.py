@@ -75,7 +75,7 @@ def pruning_mass(
         return exact()
     if jit.started():  # the same doubles and decisions in one pass (searchopt._jit_graph)
         args = (cells, cell_w, parts, part_w, r_for, threshold, keep, min_vertices)
-        return _compiled_mass(graph, *args, exact)
+        return _compiled_mass(graph, act, *args, exact)
     if (cell_w < 0).any() or (part_w < 0).any():
         return exact()
     inc, bins = _cell_incidence(graph, cells, r_for)
@@ -125,6 +125,7 @@ def _largest_clear(
 
 def _compiled_mass(
     graph: Graph,
+    act: IntArray,
     cells: FloatArray,
     cell_w: FloatArray,
     parts: FloatArray,
@@ -135,10 +136,10 @@ def _compiled_mass(
     min_vertices: int,
     exact: Callable[[], FloatArray],
 ) -> FloatArray:
-    """pruning_mass's numpy steps after the bin table in one compiled call (``prune_mass``):
-    the same product, sums, bound and decisions, so the same mass or the same fallback."""
+    """pruning_mass's numpy steps after the bin table in one compiled call (``prune_mass``;
+    act: the active vertices): the same product, sums, bound and decisions, so the same mass
+    or the same fallback."""
     inc, bins = _cell_incidence(graph, cells, r_for)
-    act = np.flatnonzero(graph.active)
     status, mass, slack = jit.compiled_graph().prune_mass(
         np.ascontiguousarray(parts, float).reshape(-1, 2),
         np.ascontiguousarray(part_w, float),
