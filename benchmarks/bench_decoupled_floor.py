@@ -9,9 +9,10 @@ problem, plan) and beside them:
 * ``draw``: the particle prediction's seeded normal draw of (epochs, particles, 2) alone, as
   the code draws it (``bench_replan.draw_ms_cpu``: the compiled walk when numba is on). Its
   values fix every mission number, so no bit-identical change removes it;
-* ``kernels``: the compiled loops the plan stage calls (``planners/_jit*.py``), replayed on the
-  arguments they were called with: the plan stage's own numeric work, numba's per-call dispatch
-  included. The rest of the plan stage (``plan - kernels``) is Python and numpy glue.
+* ``kernels``: the compiled loops the plan stage calls (``planners/_jit*.py`` and
+  ``_jit_forsets.py``), replayed on the arguments they were called with: the plan stage's own
+  numeric work, numba's per-call dispatch included. The rest of the plan stage
+  (``plan - kernels``) is Python and numpy glue.
 
 ``floor_ms_cpu`` = draw + kernels: the replan if graph, trees and every other line of Python
 cost nothing. Medians over instants and repeats; the machine and its load are recorded.
@@ -29,6 +30,7 @@ from bench_decoupled_pieces import replan
 from bench_replan import draw_ms_cpu
 from record import machine, write
 
+from searchopt import _jit_forsets
 from searchopt.config import load_scenario
 from searchopt.planners import _jit, _jit_for, _jit_plan, _jit_tasks, kernels
 from searchopt.planners.gbmps import plan_gbmps
@@ -39,10 +41,13 @@ from searchopt.world import snapshot
 KERNELS = {
     _jit: ("greedy", "improve", "apply_all", "route_rewards"),
     _jit_tasks: ("path_tasks", "cloud_sums"),
-    _jit_for: ("segment_particles",),
+    _jit_for: ("segment_particles", "flown"),
     # one agent's whole step (route rewards, pick, tasks, greedy + ascent, update) in one call
-    # since 62ae3cd: the kernels above that it runs inside are not called from Python there
-    _jit_plan: ("agent_step",),
+    # since 62ae3cd: the kernels above that it runs inside are not called from Python there;
+    # the tracks' cloud sums in one call (cloud_runs) since session 20
+    _jit_plan: ("agent_step", "cloud_runs"),
+    # the cells inside FOR(P) of segments not seen before (session 20)
+    _jit_forsets: ("segment_cells",),
 }
 CALLS: list[tuple[Any, tuple[Any, ...]]] = []
 
