@@ -46,7 +46,8 @@ class Budget:
     (True, False)
 
     ``threads`` None is each backend's own choice (HiGHS 1 thread; CP-SAT one LP-branching
-    worker, models/README.md "CP-SAT parameters"). ``options`` are passed to the backend as
+    worker, models/README.md "CP-SAT parameters"; where CP-SAT's master is split by routes,
+    ``threads`` parts at once, one worker each). ``options`` are passed to the backend as
     they are (HiGHS or CP-SAT parameter names).
     """
 

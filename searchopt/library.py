@@ -189,7 +189,12 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--out", default=str(instance_dir()))
     ap.add_argument("--time-limit", type=float, default=120.0)
     ap.add_argument("--only", nargs="*", default=None)
-    ap.add_argument("--threads", type=int, default=None, help="CP-SAT workers (default: 1)")
+    ap.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="CP-SAT workers (default: 1; a split master: parts at once, one worker each)",
+    )
     args = ap.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

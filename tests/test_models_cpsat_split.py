@@ -1,13 +1,14 @@
 """CP-SAT's master split by routes (models/cpsat_split.py): on seeded tiny instances with two or
 more agents (slew and not, constant P_D) the loop with every master split proves brute force's
 optimum, with parts split down to the last agent (no deterministic time for a part) as well as
-at the default limit; the parts cover every route of the split agent; the default rule splits
-only the slew instances with two or more agents and constant P_D."""
+at the default limit, one part at a time and two at once; each master's parts form the rule's
+route tree; an open part of the last agent leaves the master without a bound; the default rule
+splits only the slew instances with two or more agents and constant P_D."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
-from ortools.sat.python import cp_model
 
 from searchopt.budget import Budget
 from searchopt.models import bruteforce, common, cpsat, cpsat_split, jointmodel
@@ -41,24 +42,38 @@ def _solve(pr: HorizonProblem) -> tuple[object, cpsat.CpsatBackend]:
     )
 
 
+def _check_tree(parts: list[dict[str, object]], routes: list[list[int]], order: list[int]) -> None:
+    """The parts of one split master form the route tree of the rule: the first agent's routes,
+    and below a part exactly when it is open and not of the last agent, one part per route of
+    the next agent (``order``: agents by falling route count)."""
+    fixed = [tuple(p["fixed"]) for p in parts]  # type: ignore[call-overload]
+    assert len(set(fixed)) == len(fixed)
+    assert {f for f in fixed if len(f) == 1} == {(r,) for r in routes[order[0]]}
+    have = set(fixed)
+    for p, f in zip(parts, fixed, strict=True):
+        assert all(f[i] in routes[order[i]] for i in range(len(f)))
+        kids = {(*f, r) for r in routes[order[len(f)]]} if len(f) < len(order) else set()
+        split = not p["closed"] and len(f) < len(order)
+        assert kids <= have if split else not kids & have, (f, p["closed"])
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
 @pytest.mark.parametrize("deep", [False, True])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_split_master_matches_bruteforce(seed: int, deep: bool, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+def test_split_master_matches_bruteforce(seed: int, deep: bool, jobs: int, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     if deep:  # every part but the last agent's stopped at once: split down to route combinations
         monkeypatch.setattr(cpsat_split, "SPLIT_DTIME", 0.0)
-    # per part: how many routes it fixes (z lower bounds at 1) and whether CP-SAT closed it
-    depths: list[int] = []
-    closed: list[bool] = []
-    run = cpsat.CpsatBackend._run
+    monkeypatch.setattr(cpsat_split, "jobs", lambda b: jobs)  # parts one at a time, or two
+    masters: list[tuple[int, int]] = []  # each split master's slice of backend.parts
+    split = cpsat.split_master
 
-    def counted(self, *a, **k):  # type: ignore[no-untyped-def]
-        z = self.m.model_proto.variables
-        depths.append(sum(z[j].domain[0] == 1 for j in range(self.md.z0, self.md.y0)))
-        out = run(self, *a, **k)
-        closed.append(self.cp_status in (cp_model.INFEASIBLE, cp_model.OPTIMAL))
+    def counted(b, *a, **k):  # type: ignore[no-untyped-def]
+        n = len(b.parts)
+        out = split(b, *a, **k)
+        masters.append((n, len(b.parts)))
         return out
 
-    monkeypatch.setattr(cpsat.CpsatBackend, "_run", counted)
+    monkeypatch.setattr(cpsat, "split_master", counted)
     pr = tiny(seed)
     best = bruteforce.solve(pr).objective
     res, be = _solve(pr)
@@ -66,16 +81,37 @@ def test_split_master_matches_bruteforce(seed: int, deep: bool, monkeypatch) -> 
     assert close(res.objective, best)  # type: ignore[attr-defined]
     assert res.bound is not None and res.bound >= best * (1 - 1e-6)  # type: ignore[attr-defined]
     md = be.md
-    routes = [int((md.leaf_agent == a).sum()) for a in range(pr.n_agents)]
-    masters = int(res.info["iterations"])  # type: ignore[attr-defined]
-    assert len(be.solves) >= masters * max(routes)  # a part per route of the first agent
-    assert min(depths) >= 1 and max(depths) <= pr.n_agents
-    # a part is split further exactly when it is open and not of the last agent: the parts
-    # below a split one follow it; deep, every part but the last agent's that is open is split
-    for i, (d, c) in enumerate(zip(depths, closed, strict=True)):
-        nxt = depths[i + 1] if i + 1 < len(depths) else 0
-        assert (nxt == d + 1) == (not c and d < pr.n_agents), (depths, closed)
-        assert c or d == pr.n_agents or not deep or nxt == d + 1
+    routes = [(md.z0 + np.flatnonzero(md.leaf_agent == a)).tolist() for a in range(pr.n_agents)]
+    order = sorted(range(pr.n_agents), key=lambda a: -len(routes[a]))
+    assert masters and masters[-1][1] == len(be.parts) == len(be.solves)
+    assert len(masters) == int(res.info["iterations"])  # type: ignore[attr-defined]
+    for i, j in masters:
+        _check_tree(be.parts[i:j], routes, order)
+
+
+def test_split_master_open_leaf_has_no_bound(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """A part of the last agent left open (here: every part given no deterministic time) ends
+    the master with status time_limit and no bound, with one part at a time and with two."""
+    pr = tiny(SEEDS[0])
+    md = jointmodel.build_model(pr)
+    start = common.warm_start(pr, md.lt)
+    budget = Budget(time_limit=30)
+    for jobs in (1, 2):
+        be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=False, split=True)
+        monkeypatch.setattr(cpsat_split, "jobs", lambda b, n=jobs: n)
+        make = be.solver
+
+        def stopped(*a, make=make, **k):  # type: ignore[no-untyped-def]
+            sol = make(*a, **k)
+            sol.parameters.max_deterministic_time = 0.0
+            return sol
+
+        monkeypatch.setattr(be, "solver", stopped)
+        be.set_objective(md.c_reward)
+        gaps = common.master_gaps(md, budget, 0.0)
+        out = cpsat_split.split_master(be, 30.0, md.encode(start), *gaps)
+        assert any(not p["closed"] and len(p["fixed"]) == pr.n_agents for p in be.parts)
+        assert out.status == "time_limit" and out.bound is None, (jobs, out)
 
 
 def test_default_split_rule() -> None:
@@ -108,3 +144,11 @@ def test_split_master_out_of_time_has_no_bound() -> None:
     v = md.encode(best.plan)
     assert v is not None
     assert full.bound >= float((md.c_reward - lam * md.c_time) @ v) - 1e-9
+
+
+def test_jobs_follow_the_threads() -> None:
+    """One part at a time by default (the old solves), ``threads`` parts with ``threads`` set."""
+    md = jointmodel.build_model(tiny(SEEDS[0]))
+    for threads, want in ((None, 1), (1, 1), (3, 3)):
+        be = cpsat.CpsatBackend(md, Budget(time_limit=5, threads=threads), split=True)
+        assert cpsat_split.jobs(be) == want

@@ -102,7 +102,8 @@ class CpsatBackend:
     ``split`` (default: after a route-fixed phase of more than
     :data:`~searchopt.models.cpsat_split.SPLIT_AFTER` deterministic seconds, where
     :func:`~searchopt.models.cpsat_split.default_split` allows it): the masters are solved part by
-    part over the agents' routes, each part floored at the incumbent (:mod:`.cpsat_split`).
+    part over the agents' routes, each part floored at the incumbent, ``Budget.threads`` parts
+    at once (:func:`~searchopt.models.cpsat_split.jobs`; :mod:`.cpsat_split`).
     """
 
     def __init__(
@@ -162,6 +163,7 @@ class CpsatBackend:
         self.split_auto = split is None  # then only after a long phase
         self.events: list[Event] = []
         self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
+        self.parts: list[dict[str, Any]] = []  # the split's parts (:mod:`.cpsat_split`)
 
     def _strategy(self, hint: Array | None) -> str:
         """Decision order: the routes first (the LP is near-integral once they are fixed; README
@@ -287,16 +289,36 @@ class CpsatBackend:
         """One CP-SAT solve of the model as it stands (its objective domain and variable
         domains included), at most ``dtime`` deterministic time; CP-SAT's own status is kept in
         ``self.cp_status`` (INFEASIBLE is a proof under an objective floor, :mod:`.cpsat_split`)."""
-        self.m.clear_hints()  # (a reference taken before a clear is detached from the model)
-        hint = self.m.model_proto.solution_hint
+        self.hint(self.m, start)
+        sol = self.solver(time_limit, rel_gap, abs_gap, bounds, dtime)
+        rec = _Recorder(self, bounds)
+        st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
+        res, self.cp_status, self.cp_value, self.cp_bound = self.outcome(sol, st)
+        return res
+
+    def hint(self, m: cp_model.CpModel, start: Array | None) -> None:
+        """``start`` (unscaled) as the solution hint of ``m`` (this model or a clone of it)."""
+        m.clear_hints()  # (a reference taken before a clear is detached from the model)
+        hint = m.model_proto.solution_hint  # (present, if empty, as CP-SAT has always had it)
         if start is not None:
             start = np.concatenate([start, self.fl.fill(start)])
             hv = np.rint(np.where(self.is_t, start * self.S, start)).astype(np.int64)
             hint.vars.extend(range(len(hv)))
             hint.values.extend(hv.tolist())
+
+    def solver(
+        self,
+        time_limit: float,
+        rel_gap: float,
+        abs_gap: float,
+        bounds: bool = True,
+        dtime: float | None = None,
+        workers: int | None = None,
+    ) -> cp_model.CpSolver:
+        """A CpSolver with the fitted parameters (``workers``: default the budget's threads)."""
         sol = cp_model.CpSolver()
         p = sol.parameters
-        p.num_workers = self.budget.threads or 1
+        p.num_workers = workers or self.budget.threads or 1
         # fitted to the model (benchmarks/results/exact-tried.md, "CP-SAT"): one worker by
         # default, branching on the LP solution (the LP is near-integral once the routes are
         # fixed, so its dives find the optimum) over the full LP; no presolve (its probing
@@ -337,11 +359,16 @@ class CpsatBackend:
             sol.best_bound_callback = lambda b: self.events.append(
                 (time.perf_counter(), None, self.unscale(b))
             )
-        rec = _Recorder(self, bounds)
-        st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
+        return sol
+
+    def recorder(self, bounds: bool = True) -> cp_model.CpSolverSolutionCallback:
+        """The callback that records each improving solution as an event."""
+        return _Recorder(self, bounds)
+
+    def outcome(self, sol: cp_model.CpSolver, st: Any) -> tuple[Master, Any, float, float]:
+        """A finished solve as a Master with CP-SAT's status, objective and bound (scaled,
+        maximised); CP-SAT's own account of it appended to ``self.solves``."""
         r = sol.response_proto
-        self.cp_status = st
-        self.cp_value, self.cp_bound = r.objective_value, r.best_objective_bound
         self.solves.append(
             {
                 "wall_s": r.wall_time,
@@ -352,14 +379,15 @@ class CpsatBackend:
                 "cut_level": float(sol.parameters.cut_level),
             }
         )
+        cp = (st, r.objective_value, r.best_objective_bound)
         if st == cp_model.INFEASIBLE:
-            return Master("infeasible", None, None, "the CP-SAT model is infeasible")
+            return (Master("infeasible", None, None, "the CP-SAT model is infeasible"), *cp)
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
-            return Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}")
-        vals = self.values(sol.response_proto) if st != cp_model.UNKNOWN else None
-        bound = self.unscale(sol.best_objective_bound) if st != cp_model.UNKNOWN else None
+            return (Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}"), *cp)
+        vals = self.values(r) if st != cp_model.UNKNOWN else None
+        bound = self.unscale(r.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
-        return Master("interrupted" if interrupt.requested() else status, vals, bound)
+        return (Master("interrupted" if interrupt.requested() else status, vals, bound), *cp)
 
 
 def eager_rows(md: ModelData) -> bool:

@@ -17,17 +17,30 @@ fixed the LP mixes less, so the master is solved as route branching over CP-SAT 
   max(V, CP-SAT's bound) (plans below the floor are at most V), each unscaled as in
   :mod:`.cpsat` (+ E, / S). The parts cover the master (every plan flies one route of each
   agent), so that maximum bounds the master; a part left unsolved at the time limit has no
-  bound, and the master's bound is then none.
+  bound, and the master's bound is then none;
+* the parts are independent given their floors, so with ``Budget.threads`` = k they run k at
+  a time (threads; CP-SAT releases the GIL), each on its own model copy with one LP-search
+  worker, instead of one part on CP-SAT's k-worker portfolio (which took 14.2 s wall for the
+  8.5 s one-worker route-fixed phase). A part's floor is the V known when it starts (a plan
+  found by a running part raises the floors of the parts started after it), so its
+  refutation proves it at most that V, which is at most the final one; the parts of a part
+  split are queued first, as the one-at-a-time order (depth first) has them. The default is
+  one part at a time (:func:`jobs`), the same solves as before, while HiGHS runs one thread.
 """
 
 from __future__ import annotations
 
+import collections
+import math
+import queue
 import time
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from ortools.sat.python import cp_model
 
+from .. import interrupt
 from .common import Master
 from .jointmodel import ModelData, T
 
@@ -47,6 +60,15 @@ def default_split(md: ModelData) -> bool:
     return md.problem.n_agents >= 2 and md.n_slew_rows > 0 and not np.any(md.kind == T)
 
 
+def jobs(b: CpsatBackend) -> int:
+    """How many parts run at once: the budget's threads (default one, as CP-SAT's workers).
+
+    Two at a time on this 2-core machine shared with other jobs (load 2.4-4.7) cost more wall
+    time than one: CP-SAT 80.2 / 60.8 and 108.2 / 98.9 s against 61.9 / 65.0 and 76.8 / 75.9 s
+    (exact-tried.md, "eighth session (B)"), so the cores are not taken by default."""
+    return b.budget.threads or 1
+
+
 def split_master(
     b: CpsatBackend, time_limit: float, start: Array, rel_gap: float, abs_gap: float
 ) -> Master:
@@ -54,53 +76,83 @@ def split_master(
     md = b.md
     order = np.argsort(-np.bincount(md.leaf_agent), kind="stable").tolist()
     hv = np.concatenate([start, b.fl.fill(start)])
-    var, dom = b.m.model_proto.variables, b.m.model_proto.objective.domain
     deadline = time.perf_counter() + time_limit
-    st: dict[str, Any] = {"best": int(np.dot(b.obj, np.rint(hv).astype(np.int64)))}
-    st.update(values=None, stop="")
+    n_jobs = max(1, jobs(b))
+    # one model per running part (its own domains and hint); one CP-SAT worker each
+    models: queue.SimpleQueue[cp_model.CpModel] = queue.SimpleQueue()
+    for k in range(n_jobs):
+        models.put(b.m if k == 0 else b.m.clone())
+    best = int(np.dot(b.obj, np.rint(hv).astype(np.int64)))
+    values: Array | None = None
+    stop, top = "", -math.inf
+    todo: collections.deque[tuple[int, ...]] = collections.deque(
+        [(md.z0 + int(r),) for r in np.flatnonzero(md.leaf_agent == order[0])]
+    )
+    running: dict[Future[tuple[Master, Any, float, float]], tuple[tuple[int, ...], int]] = {}
+    solvers: dict[Future[Any], cp_model.CpSolver] = {}
 
-    def part(fixed: list[int], depth: int) -> float | None:
-        """The scaled bound of the master with the z in ``fixed`` at 1 (None: not proven)."""
-        left = deadline - time.perf_counter()
-        if st["stop"] or left <= 0:
-            st["stop"] = st["stop"] or "time_limit"
-            return None
-        floor = int(st["best"])
+    def run(m: cp_model.CpModel, sol: cp_model.CpSolver, fixed: tuple[int, ...], floor: int) -> Any:
+        var, dom = m.model_proto.variables, m.model_proto.objective.domain
         dom.extend([cp_model.INT_MIN, -(floor + 1)])  # CP-SAT minimises -sum round(S c) v
         for j in fixed:
             var[j].domain[0] = 1
-        last = depth == len(order)
         try:
-            res = b._run(
-                left,
-                start if all(hv[j] > 0.5 for j in fixed) else None,
-                rel_gap,
-                abs_gap,
-                bounds=False,
-                dtime=None if last else SPLIT_DTIME,
-            )
+            return b.outcome(sol, sol.solve(m, b.recorder(False)))
         finally:
             for j in fixed:
                 var[j].domain[0] = 0
             dom.clear()
-        if res.values is not None and b.cp_value > st["best"]:
-            st["best"], st["values"] = int(round(b.cp_value)), res.values
-        if b.cp_status == cp_model.INFEASIBLE:
-            return float(floor)
-        if b.cp_status == cp_model.OPTIMAL:
-            return max(float(floor), b.cp_bound)
-        if res.status in ("interrupted", "error") or last:
-            st["stop"] = "interrupted" if res.status == "interrupted" else "time_limit"
-            return None
-        leaves = np.flatnonzero(md.leaf_agent == order[depth])
-        return _top([part([*fixed, md.z0 + int(r)], depth + 1) for r in leaves])
+            models.put(m)
 
-    top = _top([part([md.z0 + int(r)], 1) for r in np.flatnonzero(md.leaf_agent == order[0])])
-    if top is None:
-        return Master(st["stop"] or "time_limit", st["values"], None)
-    return Master("optimal", st["values"], b.unscale(top))
+    def cancel() -> None:
+        for sol in list(solvers.values()):
+            sol.stop_search()
 
-
-def _top(bounds: list[float | None]) -> float | None:
-    """The bound of a set of parts covering a node: their maximum, none if one is open."""
-    return None if any(x is None for x in bounds) else max(x for x in bounds if x is not None)
+    with ThreadPoolExecutor(n_jobs) as pool, interrupt.solving(cancel):
+        try:
+            while todo or running:
+                while todo and len(running) < n_jobs and not stop:
+                    left = deadline - time.perf_counter()
+                    if left <= 0 or interrupt.requested():
+                        stop = "interrupted" if interrupt.requested() else "time_limit"
+                        break
+                    fixed = todo.popleft()
+                    last = len(fixed) == len(order)
+                    m = models.get()
+                    b.hint(m, start if all(hv[j] > 0.5 for j in fixed) else None)
+                    sol = b.solver(
+                        left, rel_gap, abs_gap, False, None if last else SPLIT_DTIME, workers=1
+                    )
+                    f = pool.submit(run, m, sol, fixed, best)
+                    running[f], solvers[f] = (fixed, best), sol
+                if not running:
+                    break
+                done, _ = wait(running, timeout=interrupt.POLL_S, return_when=FIRST_COMPLETED)
+                for f in done:
+                    (fixed, floor), sol = running.pop(f), solvers.pop(f)
+                    res, st, value, bound = f.result()
+                    closed = st in (cp_model.INFEASIBLE, cp_model.OPTIMAL)
+                    dt = sol.response_proto.deterministic_time
+                    b.parts.append({"fixed": fixed, "floor": floor, "closed": closed, "dtime": dt})
+                    if res.values is not None and value > best:
+                        best, values = int(round(value)), res.values
+                    if st == cp_model.INFEASIBLE:
+                        top = max(top, float(floor))
+                    elif st == cp_model.OPTIMAL:
+                        top = max(top, float(floor), bound)
+                    elif res.status in ("interrupted", "error") or len(fixed) == len(order):
+                        stop = stop or (
+                            "interrupted" if res.status == "interrupted" else "time_limit"
+                        )
+                        cancel()
+                    elif not stop:  # open: split by the next agent's routes, solved next
+                        nxt = np.flatnonzero(md.leaf_agent == order[len(fixed)])[::-1]
+                        todo.extendleft((*fixed, md.z0 + int(r)) for r in nxt)
+                if stop:
+                    todo.clear()
+        except BaseException:
+            cancel()  # the running parts end before the pool waits for them
+            raise
+    if stop or not math.isfinite(top):
+        return Master(stop or "time_limit", values, None)
+    return Master("optimal", values, b.unscale(top))
