@@ -151,6 +151,7 @@ def path_tasks(
     at_cell = np.full(n_cells, -1, np.int64)  # FOR cell -> its index among the slot's aims
     near = np.empty(len(live) + 1, np.int64)  # + 1: the branchless fill writes one ahead
     big2 = big * big
+    inv_dx, inv_dy = 1.0 / dx, 1.0 / dy  # the window's bounds: products, not divisions
     window = (int(2 * reach_fov / dx) + 2) * (int(2 * reach_fov / dy) + 2)  # cells per particle
     pair_k = np.empty(1024, np.int64)
     pair_j = np.empty(1024, np.int64)
@@ -188,11 +189,11 @@ def path_tasks(
             j = near[i]
             qx, qy = p[j, 0], p[j, 1]
             # the columns and rows whose centres can lie within reach (a hair wider: the
-            # exact test below decides)
-            x0 = max(int(np.ceil((qx - reach_fov) / dx - 0.5 - 1e-9)), 0)
-            x1 = min(int(np.floor((qx + reach_fov) / dx - 0.5 + 1e-9)), nx - 1)
-            y0 = max(int(np.ceil((qy - reach_fov) / dy - 0.5 - 1e-9)), 0)
-            y1 = min(int(np.floor((qy + reach_fov) / dy - 0.5 + 1e-9)), ny - 1)
+            # exact test below decides; the reciprocal's few ulps are far inside the hair)
+            x0 = max(int(np.ceil((qx - reach_fov) * inv_dx - 0.5 - 1e-9)), 0)
+            x1 = min(int(np.floor((qx + reach_fov) * inv_dx - 0.5 + 1e-9)), nx - 1)
+            y0 = max(int(np.ceil((qy - reach_fov) * inv_dy - 0.5 - 1e-9)), 0)
+            y1 = min(int(np.floor((qy + reach_fov) * inv_dy - 0.5 + 1e-9)), ny - 1)
             for iy in range(y0, y1 + 1):
                 for ix in range(x0, x1 + 1):
                     k = at_cell[iy * nx + ix]
