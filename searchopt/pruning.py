@@ -143,17 +143,7 @@ def _compiled_mass(
     status, mass, slack = jit.compiled_graph().prune_mass(
         np.ascontiguousarray(parts, float).reshape(-1, 2),
         np.ascontiguousarray(part_w, float),
-        bins.lo[0],
-        bins.lo[1],
-        bins.side,
-        int(bins.shape[0]),
-        int(bins.shape[1]),
-        bins.ptr,
-        bins.vert,
-        bins.x,
-        bins.y,
-        bins.r * bins.r,
-        bins.margin,
+        *bins.kernel_args(),
         inc.indptr,
         inc.indices,
         inc.data,
@@ -266,22 +256,30 @@ class _VertexBins:
         self.ptr = np.concatenate([[0], np.cumsum(np.bincount(bid, minlength=n_bins))])
         self.vert = v[order]
 
+    def kernel_args(self) -> tuple[Any, ...]:
+        """The bin table as the compiled kernels take it (``vertex_pairs``, ``prune_mass``):
+        lower corner, side, bins per axis, CSR of vertices per bin, their x / y, r^2, margin."""
+        sx, sy = int(self.shape[0]), int(self.shape[1])
+        rr = self.r * self.r
+        return (
+            self.lo[0],
+            self.lo[1],
+            self.side,
+            sx,
+            sy,
+            self.ptr,
+            self.vert,
+            self.x,
+            self.y,
+            rr,
+            self.margin,
+        )
+
     def pairs(self, pts: FloatArray) -> tuple[IntArray, IntArray] | None:
         """(vertex, point) index pairs with the point within r of the vertex, or None."""
         if jit.started():  # the same pairs in the same order (searchopt._jit_graph)
             ok, vi, pj = jit.compiled_graph().vertex_pairs(
-                np.ascontiguousarray(pts, float),
-                self.lo[0],
-                self.lo[1],
-                self.side,
-                int(self.shape[0]),
-                int(self.shape[1]),
-                self.ptr,
-                self.vert,
-                self.x,
-                self.y,
-                self.r * self.r,
-                self.margin,
+                np.ascontiguousarray(pts, float), *self.kernel_args()
             )
             return (vi, pj) if ok else None
         cell = (pts - self.lo) / self.side  # clipped to >= 0 before the cast: a floor
