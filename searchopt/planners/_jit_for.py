@@ -123,6 +123,20 @@ def _slot(table: Array, ends: Array, x0: float, y0: float, x1: float, y1: float)
 
 
 @_compiled
+def _intern(
+    table: Array, ends: Array, n_seg: int, x0: float, y0: float, x1: float, y1: float
+) -> tuple[int, int]:
+    """(segment id of the end points (x0, y0, x1, y1), segment count): a new id, its ends
+    written at ends[n_seg], when no equal floats are in the table yet."""
+    i = _slot(table, ends, x0, y0, x1, y1)
+    if table[i] < 0:
+        table[i] = n_seg
+        ends[n_seg, 0], ends[n_seg, 1], ends[n_seg, 2], ends[n_seg, 3] = x0, y0, x1, y1
+        n_seg += 1
+    return table[i], n_seg
+
+
+@_compiled
 def flown(
     pos: Array, at: Array, com_ptr: Array, com: Array, edges: Array, first: Array
 ) -> tuple[Array, Array, Array]:
@@ -144,24 +158,13 @@ def flown(
         px, py = at[a, 0], at[a, 1]
         for t in range(com_ptr[a], com_ptr[a + 1]):
             qx, qy = pos[com[t], 0], pos[com[t], 1]
-            i = _slot(table, ends, px, py, qx, qy)
-            if table[i] < 0:
-                table[i] = n_seg
-                ends[n_seg, 0], ends[n_seg, 1], ends[n_seg, 2], ends[n_seg, 3] = px, py, qx, qy
-                n_seg += 1
-            seg[m] = table[i]
+            seg[m], n_seg = _intern(table, ends, n_seg, px, py, qx, qy)
             m += 1
             px, py = qx, qy
         ptr[first[a] + 1] = m
         for g in range(first[a] + 1, first[a + 1]):
             u, v = edges[g, 0], edges[g, 1]
-            x0, y0, x1, y1 = pos[u, 0], pos[u, 1], pos[v, 0], pos[v, 1]
-            i = _slot(table, ends, x0, y0, x1, y1)
-            if table[i] < 0:
-                table[i] = n_seg
-                ends[n_seg, 0], ends[n_seg, 1], ends[n_seg, 2], ends[n_seg, 3] = x0, y0, x1, y1
-                n_seg += 1
-            seg[m] = table[i]
+            seg[m], n_seg = _intern(table, ends, n_seg, pos[u, 0], pos[u, 1], pos[v, 0], pos[v, 1])
             m += 1
             ptr[g + 1] = m
     return ends[:n_seg].copy(), ptr, seg[:m].copy()
