@@ -57,10 +57,14 @@ def _check_tree(parts: list[dict[str, object]], routes: list[list[int]], order: 
         assert kids <= have if split else not kids & have, (f, p["closed"])
 
 
+@pytest.mark.parametrize("lp", [True, False])
 @pytest.mark.parametrize("jobs", [1, 2])
 @pytest.mark.parametrize("deep", [False, True])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_split_master_matches_bruteforce(seed: int, deep: bool, jobs: int, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+def test_split_master_matches_bruteforce(
+    seed: int, deep: bool, jobs: int, lp: bool, monkeypatch
+) -> None:  # type: ignore[no-untyped-def]
+    monkeypatch.setattr(cpsat_split, "PART_LP", lp)  # the parts' LP bounds (cpsat_lp) or none
     if deep:  # every part but the last agent's stopped at once: split down to route combinations
         monkeypatch.setattr(cpsat_split, "SPLIT_DTIME", 0.0)
     monkeypatch.setattr(cpsat_split, "jobs", lambda b: jobs)  # parts one at a time, or two
@@ -83,7 +87,9 @@ def test_split_master_matches_bruteforce(seed: int, deep: bool, jobs: int, monke
     md = be.md
     routes = [(md.z0 + np.flatnonzero(md.leaf_agent == a)).tolist() for a in range(pr.n_agents)]
     order = sorted(range(pr.n_agents), key=lambda a: -len(routes[a]))
-    assert masters and masters[-1][1] == len(be.parts) == len(be.solves)
+    assert masters and masters[-1][1] == len(be.parts)
+    assert sum(p["cpsat"] for p in be.parts) == len(be.solves)  # the others: the LP's
+    assert lp or all(p["cpsat"] for p in be.parts)
     assert len(masters) == int(res.info["iterations"])  # type: ignore[attr-defined]
     for i, j in masters:
         _check_tree(be.parts[i:j], routes, order)
@@ -96,6 +102,7 @@ def test_split_master_open_leaf_has_no_bound(monkeypatch) -> None:  # type: igno
     md = jointmodel.build_model(pr)
     start = common.warm_start(pr, md.lt)
     budget = Budget(time_limit=30)
+    monkeypatch.setattr(cpsat_split, "PART_LP", False)  # (the LP could refute every part)
     for jobs in (1, 2):
         be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=False, split=True)
         monkeypatch.setattr(cpsat_split, "jobs", lambda b, n=jobs: n)

@@ -164,6 +164,7 @@ class CpsatBackend:
         self.events: list[Event] = []
         self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
         self.parts: list[dict[str, Any]] = []  # the split's parts (:mod:`.cpsat_split`)
+        self.lp_s = 0.0  # wall time in the split's part LPs (:mod:`.cpsat_lp`)
 
     def _strategy(self, hint: Array | None) -> str:
         """Decision order: the routes first (the LP is near-integral once they are fixed; README

@@ -18,6 +18,14 @@ fixed the LP mixes less, so the master is solved as route branching over CP-SAT 
   :mod:`.cpsat` (+ E, / S). The parts cover the master (every plan flies one route of each
   agent), so that maximum bounds the master; a part left unsolved at the time limit has no
   bound, and the master's bound is then none;
+* before its CP-SAT try a part gets the bound of its LP (:mod:`.cpsat_lp`: OR-Tools' glop on
+  the same rows, routes fixed, warm-started part to part, or the reduced-cost bound of its
+  parent's LP): a part whose bound is below V + 1 is refuted without a CP-SAT start (the same
+  claim as an INFEASIBLE, its bound V), and a part whose bound is above V by more than
+  :data:`SPLIT_GAP` (not of the last agent) is split at once: its try would be stopped and
+  thrown away. On paper-4a-h3-slew-rate 58 of the 90 parts of seed 0 were refuted by their LP
+  and 19 split at once; its split master's CP-SAT time fell from 23.2 to 13.0 deterministic
+  seconds, at 5.8 s of glop (exact-tried.md, "CP-SAT within 3x, ninth session (C)");
 * the parts are independent given their floors, so with ``Budget.threads`` = k they run k at
   a time (threads; CP-SAT releases the GIL), each on its own model copy with one LP-search
   worker, instead of one part on CP-SAT's k-worker portfolio (which took 14.2 s wall for the
@@ -42,6 +50,7 @@ from ortools.sat.python import cp_model
 
 from .. import interrupt
 from .common import Master
+from .cpsat_lp import part_lp
 from .jointmodel import ModelData, T
 
 if TYPE_CHECKING:
@@ -52,6 +61,11 @@ SPLIT_AFTER = 1.0  # split the master when the route-fixed phase took more deter
 # a part open after this much deterministic time is split again (fitted on the slew instance:
 # 0.5 / 1 / 2 / 4 gave 28.9 / 27.4 / 32.1 / 39.5 deterministic time, seed 0)
 SPLIT_DTIME = 1.0
+PART_LP = True  # the parts' LP bounds (:mod:`.cpsat_lp`)
+# a part whose LP bound is above the floor by more than this share of the largest reward
+# coefficient is split without a CP-SAT try (fitted on the slew instance, seed 0: its stopped
+# parts' LP bounds were 0.18-0.43 above the floor, the closed ones' 0.01-0.02 and one 0.21)
+SPLIT_GAP = 0.1
 
 
 def default_split(md: ModelData) -> bool:
@@ -85,10 +99,44 @@ def split_master(
     best = int(np.dot(b.obj, np.rint(hv).astype(np.int64)))
     values: Array | None = None
     stop, top = "", -math.inf
-    todo: collections.deque[tuple[int, ...]] = collections.deque(
-        [(md.z0 + int(r),) for r in np.flatnonzero(md.leaf_agent == order[0])]
-    )
-    running: dict[Future[tuple[Master, Any, float, float]], tuple[tuple[int, ...], int]] = {}
+    lp = part_lp(b) if PART_LP else None
+    if lp is not None:
+        lp.set_objective(b.obj)
+    big = b.S * float(np.max(np.abs(md.c_reward)))  # the scale of the rewards (SCALE)
+    # parts to solve, the next first: (routes fixed, a bound or None, whose LP was solved)
+    todo: collections.deque[tuple[tuple[int, ...], float | None, bool]] = collections.deque()
+    kid_bounds: dict[tuple[int, ...], list[float]] = {}  # reduced-cost bounds of a part's parts
+
+    def nxt(fixed: tuple[int, ...]) -> list[int]:
+        """The z indices of the next agent's routes below a part (none below the last agent)."""
+        if len(fixed) == len(order):
+            return []
+        return (md.z0 + np.flatnonzero(md.leaf_agent == order[len(fixed)])).tolist()
+
+    def children(fixed: tuple[int, ...]) -> None:
+        """The part's parts by the next agent's routes, queued first (leaf order), each with
+        the reduced-cost bound of the part's LP."""
+        kb = kid_bounds.pop(fixed, None)
+        kids = [
+            ((*fixed, j), None if kb is None else kb[i], False) for i, j in enumerate(nxt(fixed))
+        ]
+        todo.extendleft(reversed(kids))
+
+    def part_bound(fixed: tuple[int, ...]) -> float:
+        assert lp is not None
+        t = time.perf_counter()
+        lb, kid_bounds[fixed] = lp.bound(fixed, nxt(fixed))
+        b.lp_s += time.perf_counter() - t
+        return lb
+
+    if lp is None:
+        children(())
+    else:
+        part_bound(())
+        children(())
+    running: dict[
+        Future[tuple[Master, Any, float, float]], tuple[tuple[int, ...], int, float | None]
+    ] = {}
     solvers: dict[Future[Any], cp_model.CpSolver] = {}
 
     def run(m: cp_model.CpModel, sol: cp_model.CpSolver, fixed: tuple[int, ...], floor: int) -> Any:
@@ -116,24 +164,67 @@ def split_master(
                     if left <= 0 or interrupt.requested():
                         stop = "interrupted" if interrupt.requested() else "time_limit"
                         break
-                    fixed = todo.popleft()
+                    fixed, lb, solved = todo.popleft()
                     last = len(fixed) == len(order)
+                    if lp is not None and not solved and not (lb is not None and lb < best + 1):
+                        lb = part_bound(fixed)
+                    if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
+                        kid_bounds.pop(fixed, None)
+                        b.parts.append(
+                            {
+                                "fixed": fixed,
+                                "floor": best,
+                                "closed": True,
+                                "dtime": 0.0,
+                                "lp": lb,
+                                "cpsat": False,
+                            }
+                        )
+                        top = max(top, float(best))
+                        continue
+                    if (
+                        lb is not None
+                        and not last
+                        and math.isfinite(lb)
+                        and lb - best > SPLIT_GAP * big
+                    ):
+                        b.parts.append(
+                            {
+                                "fixed": fixed,
+                                "floor": best,
+                                "closed": False,
+                                "dtime": 0.0,
+                                "lp": lb,
+                                "cpsat": False,
+                            }
+                        )
+                        children(fixed)  # far above the floor: it would be stopped and split
+                        continue
                     m = models.get()
                     b.hint(m, start if all(hv[j] > 0.5 for j in fixed) else None)
                     sol = b.solver(
                         left, rel_gap, abs_gap, False, None if last else SPLIT_DTIME, workers=1
                     )
                     f = pool.submit(run, m, sol, fixed, best)
-                    running[f], solvers[f] = (fixed, best), sol
+                    running[f], solvers[f] = (fixed, best, lb), sol
                 if not running:
                     break
                 done, _ = wait(running, timeout=interrupt.POLL_S, return_when=FIRST_COMPLETED)
                 for f in done:
-                    (fixed, floor), sol = running.pop(f), solvers.pop(f)
+                    (fixed, floor, lb), sol = running.pop(f), solvers.pop(f)
                     res, st, value, bound = f.result()
                     closed = st in (cp_model.INFEASIBLE, cp_model.OPTIMAL)
                     dt = sol.response_proto.deterministic_time
-                    b.parts.append({"fixed": fixed, "floor": floor, "closed": closed, "dtime": dt})
+                    b.parts.append(
+                        {
+                            "fixed": fixed,
+                            "floor": floor,
+                            "closed": closed,
+                            "dtime": dt,
+                            "lp": lb,
+                            "cpsat": True,
+                        }
+                    )
                     if res.values is not None and value > best:
                         best, values = int(round(value)), res.values
                     if st == cp_model.INFEASIBLE:
@@ -146,8 +237,9 @@ def split_master(
                         )
                         cancel()
                     elif not stop:  # open: split by the next agent's routes, solved next
-                        nxt = np.flatnonzero(md.leaf_agent == order[len(fixed)])[::-1]
-                        todo.extendleft((*fixed, md.z0 + int(r)) for r in nxt)
+                        children(fixed)
+                    if closed:
+                        kid_bounds.pop(fixed, None)
                 if stop:
                     todo.clear()
         except BaseException:
