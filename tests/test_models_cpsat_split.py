@@ -1,11 +1,14 @@
 """CP-SAT's master split by routes (models/cpsat_split.py): on seeded tiny instances with two or
 more agents (slew and not, constant P_D) the loop with every master split proves brute force's
 optimum, with parts split down to the last agent (no deterministic time for a part) as well as
-at the default limit, one part at a time and two at once; each master's parts form the rule's
-route tree; an open part of the last agent leaves the master without a bound; the default rule
-splits only the slew instances with two or more agents and constant P_D."""
+at the default limit, one part at a time and two at once, with the parts' LP bounds (cpsat_lp)
+and without; each master's parts form the rule's route tree; an open part of the last agent
+leaves the master without a bound; the default rule splits only the slew instances with two or
+more agents and constant P_D."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import pytest
@@ -90,6 +93,12 @@ def test_split_master_matches_bruteforce(
     assert masters and masters[-1][1] == len(be.parts)
     assert sum(p["cpsat"] for p in be.parts) == len(be.solves)  # the others: the LP's
     assert lp or all(p["cpsat"] for p in be.parts)
+    for p in be.parts:  # with the LP, CP-SAT tries a part of an agent before the last only
+        # when glop gave no bound; an LP-refuted part's bound is below its floor + 1
+        if lp and p["cpsat"] and len(p["fixed"]) < pr.n_agents:
+            assert p["lp"] == math.inf, p
+        if not p["cpsat"] and p["closed"]:
+            assert p["lp"] < p["floor"] + 1, p
     assert len(masters) == int(res.info["iterations"])  # type: ignore[attr-defined]
     for i, j in masters:
         _check_tree(be.parts[i:j], routes, order)

@@ -18,14 +18,16 @@ fixed the LP mixes less, so the master is solved as route branching over CP-SAT 
   :mod:`.cpsat` (+ E, / S). The parts cover the master (every plan flies one route of each
   agent), so that maximum bounds the master; a part left unsolved at the time limit has no
   bound, and the master's bound is then none;
-* before its CP-SAT try a part gets the bound of its LP (:mod:`.cpsat_lp`: OR-Tools' glop on
-  the same rows, routes fixed, warm-started part to part, or the reduced-cost bound of its
-  parent's LP): a part whose bound is below V + 1 is refuted without a CP-SAT start (the same
-  claim as an INFEASIBLE, its bound V), and a part whose bound is above V by more than
-  :data:`SPLIT_GAP` (not of the last agent) is split at once: its try would be stopped and
-  thrown away. On paper-4a-h3-slew-rate 58 of the 90 parts of seed 0 were refuted by their LP
-  and 19 split at once; its split master's CP-SAT time fell from 23.2 to 13.0 deterministic
-  seconds, at 5.8 s of glop (exact-tried.md, "CP-SAT within 3x, ninth session (C)");
+* a part first gets the bound of its LP (:mod:`.cpsat_lp`: OR-Tools' glop on the same rows,
+  routes fixed, warm-started part to part, or the reduced-cost bound of its parent's LP): a
+  part whose bound is below V + 1 is refuted without a CP-SAT start (the same claim as an
+  INFEASIBLE, its bound V); any other part of an agent before the last is split at once (a
+  CP-SAT try there was mostly stopped and thrown away), so CP-SAT solves only route
+  combinations of all agents the LP leaves open, without a limit. Without an LP bound (varying
+  P_D, or glop not optimal) a part gets its CP-SAT try as above. On paper-4a-h3-slew-rate
+  (seeds 0-2) 101 of 111 parts were refuted or split by their LP, CP-SAT solved 10 route
+  combinations, and the loop's deterministic time fell from 92.3 to 51.9 (exact-tried.md,
+  "CP-SAT within 3x, ninth session (C)");
 * the parts are independent given their floors, so with ``Budget.threads`` = k they run k at
   a time (threads; CP-SAT releases the GIL), each on its own model copy with one LP-search
   worker, instead of one part on CP-SAT's k-worker portfolio (which took 14.2 s wall for the
@@ -61,11 +63,10 @@ SPLIT_AFTER = 1.0  # split the master when the route-fixed phase took more deter
 # a part open after this much deterministic time is split again (fitted on the slew instance:
 # 0.5 / 1 / 2 / 4 gave 28.9 / 27.4 / 32.1 / 39.5 deterministic time, seed 0)
 SPLIT_DTIME = 1.0
-PART_LP = True  # the parts' LP bounds (:mod:`.cpsat_lp`)
-# a part whose LP bound is above the floor by more than this share of the largest reward
-# coefficient is split without a CP-SAT try (fitted on the slew instance, seed 0: its stopped
-# parts' LP bounds were 0.18-0.43 above the floor, the closed ones' 0.01-0.02 and one 0.21)
-SPLIT_GAP = 0.1
+PART_LP = True  # the parts' LP bounds (:mod:`.cpsat_lp`); a part the LP does not refute is
+# split at once, CP-SAT solving only the last agent's parts: on the slew instance (seeds 0-2)
+# 51.9 dtime against 55.5 with a CP-SAT try where the LP bound was within 0.05 or 0.1 (of the
+# largest reward coefficient) of the floor (exact-tried.md, "ninth session (C)")
 
 
 def default_split(md: ModelData) -> bool:
@@ -102,7 +103,6 @@ def split_master(
     lp = part_lp(b) if PART_LP else None
     if lp is not None:
         lp.set_objective(b.obj)
-    big = b.S * float(np.max(np.abs(md.c_reward)))  # the scale of the rewards (SCALE)
     # parts to solve, the next first: (routes fixed, a bound or None, whose LP was solved)
     todo: collections.deque[tuple[tuple[int, ...], float | None, bool]] = collections.deque()
     kid_bounds: dict[tuple[int, ...], list[float]] = {}  # reduced-cost bounds of a part's parts
@@ -152,6 +152,14 @@ def split_master(
             dom.clear()
             models.put(m)
 
+    def note(
+        fixed: tuple[int, ...], floor: int, closed: bool, dt: float, lb: float | None, cp: bool
+    ) -> None:
+        """A part in ``b.parts``: by CP-SAT (``cpsat``), else refuted or split by its LP."""
+        b.parts.append(
+            {"fixed": fixed, "floor": floor, "closed": closed, "dtime": dt, "lp": lb, "cpsat": cp}
+        )
+
     def cancel() -> None:
         for sol in list(solvers.values()):
             sol.stop_search()
@@ -170,35 +178,12 @@ def split_master(
                         lb = part_bound(fixed)
                     if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
                         kid_bounds.pop(fixed, None)
-                        b.parts.append(
-                            {
-                                "fixed": fixed,
-                                "floor": best,
-                                "closed": True,
-                                "dtime": 0.0,
-                                "lp": lb,
-                                "cpsat": False,
-                            }
-                        )
+                        note(fixed, best, True, 0.0, lb, False)
                         top = max(top, float(best))
                         continue
-                    if (
-                        lb is not None
-                        and not last
-                        and math.isfinite(lb)
-                        and lb - best > SPLIT_GAP * big
-                    ):
-                        b.parts.append(
-                            {
-                                "fixed": fixed,
-                                "floor": best,
-                                "closed": False,
-                                "dtime": 0.0,
-                                "lp": lb,
-                                "cpsat": False,
-                            }
-                        )
-                        children(fixed)  # far above the floor: it would be stopped and split
+                    if lb is not None and math.isfinite(lb) and not last:
+                        note(fixed, best, False, 0.0, lb, False)
+                        children(fixed)  # a CP-SAT try here was mostly stopped, thrown away
                         continue
                     m = models.get()
                     b.hint(m, start if all(hv[j] > 0.5 for j in fixed) else None)
@@ -215,16 +200,7 @@ def split_master(
                     res, st, value, bound = f.result()
                     closed = st in (cp_model.INFEASIBLE, cp_model.OPTIMAL)
                     dt = sol.response_proto.deterministic_time
-                    b.parts.append(
-                        {
-                            "fixed": fixed,
-                            "floor": floor,
-                            "closed": closed,
-                            "dtime": dt,
-                            "lp": lb,
-                            "cpsat": True,
-                        }
-                    )
+                    note(fixed, floor, closed, dt, lb, True)
                     if res.values is not None and value > best:
                         best, values = int(round(value)), res.values
                     if st == cp_model.INFEASIBLE:
