@@ -63,6 +63,10 @@ SPLIT_AFTER = 1.0  # split the master when the route-fixed phase took more deter
 # a part open after this much deterministic time is split again (fitted on the slew instance:
 # 0.5 / 1 / 2 / 4 gave 28.9 / 27.4 / 32.1 / 39.5 deterministic time, seed 0)
 SPLIT_DTIME = 1.0
+# CP-SAT's presolve (probing still off) on the parts with every agent's route fixed: it removes
+# the other routes' variables and rows (the slew instance's ten such parts, seeds 0-2: see
+# exact-tried.md, "ninth session (C)"); elsewhere off, as fitted in :mod:`.cpsat`
+LEAF_PRESOLVE = True
 PART_LP = True  # the parts' LP bounds (:mod:`.cpsat_lp`); a part the LP does not refute is
 # split at once, CP-SAT solving only the last agent's parts: on the slew instance (seeds 0-2)
 # 51.9 dtime against 55.5 with a CP-SAT try where the LP bound was within 0.05 or 0.1 (of the
@@ -190,6 +194,8 @@ def split_master(
                     sol = b.solver(
                         left, rel_gap, abs_gap, False, None if last else SPLIT_DTIME, workers=1
                     )
+                    if last and LEAF_PRESOLVE:  # every route fixed: presolve drops the others'
+                        sol.parameters.cp_model_presolve = True
                     f = pool.submit(run, m, sol, fixed, best)
                     running[f], solvers[f] = (fixed, best, lb), sol
                 if not running:
