@@ -24,10 +24,11 @@ fixed the LP mixes less, so the master is solved as route branching over CP-SAT 
   INFEASIBLE, its bound V); any other part of an agent before the last is split at once (a
   CP-SAT try there was mostly stopped and thrown away), so CP-SAT solves only route
   combinations of all agents the LP leaves open, without a limit. Without an LP bound (varying
-  P_D, or glop not optimal) a part gets its CP-SAT try as above. On paper-4a-h3-slew-rate
-  (seeds 0-2) 101 of 111 parts were refuted or split by their LP, CP-SAT solved 10 route
-  combinations, and the loop's deterministic time fell from 92.3 to 51.9 (exact-tried.md,
-  "CP-SAT within 3x, ninth session (C)");
+  P_D, or glop not optimal) a part gets its CP-SAT try as above. The route combinations are
+  solved with CP-SAT's presolve (:data:`LEAF_PRESOLVE`). On paper-4a-h3-slew-rate (seeds 0-2)
+  101 of 111 parts were refuted or split by their LP, CP-SAT solved 10 route combinations, and
+  the loop's deterministic time fell from 92.3 to 51.9, with the presolve to 32.3 (CP-SAT 23.5-
+  25.2 s wall against 50.2 s; exact-tried.md, "CP-SAT within 3x, ninth session (C)");
 * the parts are independent given their floors, so with ``Budget.threads`` = k they run k at
   a time (threads; CP-SAT releases the GIL), each on its own model copy with one LP-search
   worker, instead of one part on CP-SAT's k-worker portfolio (which took 14.2 s wall for the
@@ -84,7 +85,10 @@ def jobs(b: CpsatBackend) -> int:
 
     Two at a time on this 2-core machine shared with other jobs (load 2.4-4.7) cost more wall
     time than one: CP-SAT 80.2 / 60.8 and 108.2 / 98.9 s against 61.9 / 65.0 and 76.8 / 75.9 s
-    (exact-tried.md, "eighth session (B)"), so the cores are not taken by default."""
+    (exact-tried.md, "eighth session (B)"), so the cores are not taken by default. With the
+    part LPs (run in the calling thread, beside the two CP-SAT parts) two at a time still gave
+    no gain there: 23.9 / 20.2 / 17.7 s against 17.2 / 19.8 / 18.9 s on the split of the slew
+    instance's seeds 0-2 ("ninth session (C)")."""
     return b.budget.threads or 1
 
 
@@ -129,15 +133,14 @@ def split_master(
     def part_bound(fixed: tuple[int, ...]) -> float:
         assert lp is not None
         t = time.perf_counter()
+        lp.s.SetTimeLimit(max(1, int(1000 * (deadline - t))))  # stopped: no bound, no claim
         lb, kid_bounds[fixed] = lp.bound(fixed, nxt(fixed))
         b.lp_s += time.perf_counter() - t
         return lb
 
-    if lp is None:
-        children(())
-    else:
-        part_bound(())
-        children(())
+    if lp is not None:
+        part_bound(())  # the root LP: the first agent's parts' reduced-cost bounds
+    children(())
     running: dict[
         Future[tuple[Master, Any, float, float]], tuple[tuple[int, ...], int, float | None]
     ] = {}
