@@ -168,3 +168,31 @@ def test_jobs_follow_the_threads() -> None:
     for threads, want in ((None, 1), (1, 1), (3, 3)):
         be = cpsat.CpsatBackend(md, Budget(time_limit=5, threads=threads), split=True)
         assert cpsat_split.jobs(be) == want
+
+
+def test_lp_work_while_parts_run(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Two parts at once with every slot taken: the queued parts' LP work goes on out of order
+    (here forced: a poll never sees a part finish while LP work is left, and every part but the
+    last agent's gets a CP-SAT limit of 0, so two run at once); brute force's optimum and a
+    valid bound hold, and the out-of-order path ran."""
+    monkeypatch.setattr(cpsat_split, "SPLIT_DTIME", 0.0)
+    monkeypatch.setattr(cpsat_split, "jobs", lambda b: 2)
+    real = cpsat_split.wait
+    polls = []
+
+    def busy(fs, timeout=None, return_when=None):  # type: ignore[no-untyped-def]
+        if timeout == 0.0:
+            polls.append(1)
+            return set(), set(fs)
+        return real(fs, timeout=timeout, return_when=return_when)
+
+    monkeypatch.setattr(cpsat_split, "wait", busy)
+    for seed in SEEDS[:6]:
+        pr = tiny(seed)
+        best = bruteforce.solve(pr).objective
+        res, be = _solve(pr)
+        assert res.status == "optimal", (seed, res.summary())  # type: ignore[attr-defined]
+        assert close(res.objective, best)  # type: ignore[attr-defined]
+        assert res.bound is not None and res.bound >= best * (1 - 1e-6)  # type: ignore[attr-defined]
+        assert sum(p["cpsat"] for p in be.parts) == len(be.solves)
+    assert polls

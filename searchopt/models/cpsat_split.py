@@ -35,8 +35,10 @@ fixed the LP mixes less, so the master is solved as route branching over CP-SAT 
   8.5 s one-worker route-fixed phase). A part's floor is the V known when it starts (a plan
   found by a running part raises the floors of the parts started after it), so its
   refutation proves it at most that V, which is at most the final one; the parts of a part
-  split are queued first, as the one-at-a-time order (depth first) has them. The default is
-  one part at a time (:func:`jobs`), the same solves as before, while HiGHS runs one thread.
+  split are queued first, as the one-at-a-time order (depth first) has them. While every
+  slot is busy the LP work of the queued parts goes on (the first part in the queue that is
+  not left to CP-SAT: refuted, split, or its LP solved), out of that order. The default is
+  one part at a time (:func:`jobs`), while HiGHS runs one thread.
 """
 
 from __future__ import annotations
@@ -87,8 +89,10 @@ def jobs(b: CpsatBackend) -> int:
     time than one: CP-SAT 80.2 / 60.8 and 108.2 / 98.9 s against 61.9 / 65.0 and 76.8 / 75.9 s
     (exact-tried.md, "eighth session (B)"), so the cores are not taken by default. With the
     part LPs (run in the calling thread, beside the two CP-SAT parts) two at a time still gave
-    no gain there: 23.9 / 20.2 / 17.7 s against 17.2 / 19.8 / 18.9 s on the split of the slew
-    instance's seeds 0-2 ("ninth session (C)")."""
+    no gain there while they waited for a free slot (23.9 / 20.2 / 17.7 s against 17.2 / 19.8
+    / 18.9 s on the split of the slew instance's seeds 0-2); with the LP work going on while
+    both slots are busy the split took 12.9 / 12.3 / 10.7 s against 21.2 / 18.6 / 16.7 s one at
+    a time (load 1.4-1.9; "ninth session (C)"). Not the default: the MILP runs one thread."""
     return b.budget.threads or 1
 
 
@@ -121,14 +125,43 @@ def split_master(
             return []
         return (md.z0 + np.flatnonzero(md.leaf_agent == order[len(fixed)])).tolist()
 
-    def children(fixed: tuple[int, ...]) -> None:
-        """The part's parts by the next agent's routes, queued first (leaf order), each with
-        the reduced-cost bound of the part's LP."""
+    def children(fixed: tuple[int, ...], at: int = 0) -> None:
+        """The part's parts by the next agent's routes, queued at ``at`` (first: depth first;
+        leaf order), each with the reduced-cost bound of the part's LP."""
         kb = kid_bounds.pop(fixed, None)
-        kids = [
-            ((*fixed, j), None if kb is None else kb[i], False) for i, j in enumerate(nxt(fixed))
-        ]
-        todo.extendleft(reversed(kids))
+        for i, j in enumerate(nxt(fixed)):
+            todo.insert(at + i, ((*fixed, j), None if kb is None else kb[i], False))
+
+    def needs_cpsat(t: tuple[tuple[int, ...], float | None, bool]) -> bool:
+        """Whether a queued part is left to CP-SAT: its LP solved (or none) and not refuting
+        it, and of the last agent or without a finite bound."""
+        fixed, lb, solved = t
+        if lb is not None and lb < best + 1:
+            return False
+        if lp is not None and not solved:
+            return False
+        return lb is None or not math.isfinite(lb) or len(fixed) == len(order)
+
+    def settle(i: int) -> bool:
+        """todo[i] by its LP where it can be: refuted (dropped) or split (its parts in its
+        place), True; else False, its LP bound kept with it for CP-SAT."""
+        nonlocal top
+        fixed, lb, solved = todo[i]
+        if lp is not None and not solved and not (lb is not None and lb < best + 1):
+            lb = part_bound(fixed)
+            todo[i] = (fixed, lb, True)
+        if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
+            del todo[i]
+            kid_bounds.pop(fixed, None)
+            note(fixed, best, True, 0.0, lb, False)
+            top = max(top, float(best))
+            return True
+        if lb is not None and math.isfinite(lb) and len(fixed) < len(order):
+            del todo[i]
+            note(fixed, best, False, 0.0, lb, False)
+            children(fixed, i)  # a CP-SAT try here was mostly stopped and thrown away
+            return True
+        return False
 
     def part_bound(fixed: tuple[int, ...]) -> float:
         assert lp is not None
@@ -179,19 +212,10 @@ def split_master(
                     if left <= 0 or interrupt.requested():
                         stop = "interrupted" if interrupt.requested() else "time_limit"
                         break
-                    fixed, lb, solved = todo.popleft()
+                    if settle(0):
+                        continue
+                    fixed, lb, _ = todo.popleft()
                     last = len(fixed) == len(order)
-                    if lp is not None and not solved and not (lb is not None and lb < best + 1):
-                        lb = part_bound(fixed)
-                    if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
-                        kid_bounds.pop(fixed, None)
-                        note(fixed, best, True, 0.0, lb, False)
-                        top = max(top, float(best))
-                        continue
-                    if lb is not None and math.isfinite(lb) and not last:
-                        note(fixed, best, False, 0.0, lb, False)
-                        children(fixed)  # a CP-SAT try here was mostly stopped, thrown away
-                        continue
                     m = models.get()
                     b.hint(m, start if all(hv[j] > 0.5 for j in fixed) else None)
                     sol = b.solver(
@@ -203,7 +227,17 @@ def split_master(
                     running[f], solvers[f] = (fixed, best, lb), sol
                 if not running:
                     break
-                done, _ = wait(running, timeout=interrupt.POLL_S, return_when=FIRST_COMPLETED)
+                # every slot busy: the LP work of the parts queued goes on meanwhile (k > 1)
+                more = n_jobs > 1 and not stop and len(running) == n_jobs
+                i = next((i for i, t in enumerate(todo) if not needs_cpsat(t)), -1) if more else -1
+                done, _ = wait(
+                    running,
+                    timeout=0.0 if i >= 0 else interrupt.POLL_S,
+                    return_when=FIRST_COMPLETED,
+                )
+                if not done and i >= 0:
+                    settle(i)
+                    continue
                 for f in done:
                     (fixed, floor, lb), sol = running.pop(f), solvers.pop(f)
                     res, st, value, bound = f.result()
