@@ -1,7 +1,8 @@
 """The split's part LP (models/cpsat_lp.py): on seeded tiny instances (slew and not, one to three
 agents, constant P_D) its bound of every route prefix, and the reduced-cost bounds of the prefix
-extended by each of the next agent's routes, are at least the best scaled integer objective
-round(S c).v over the plans brute force enumerates with those routes; and the bound is the LP's
+extended by each of the next agent's routes, and the bound of every other route prefix from the
+same LP's duals (``reuse``), are at least the best scaled integer objective round(S c).v over
+the plans brute force enumerates with those routes; and the bound is the LP's
 optimum (scipy's linprog on the same rows, within its tolerance), not just any upper bound."""
 
 from __future__ import annotations
@@ -65,6 +66,7 @@ def test_part_bounds_hold_every_plan(seed: int) -> None:
     lp = cpsat_lp.part_lp(be)
     assert lp is not None
     lp.set_objective(be.obj)
+    assert lp.reuse(()) == np.inf  # no duals for a new objective
     best = _best_by_routes(md, be.obj)
     routes = [(md.z0 + np.flatnonzero(md.leaf_agent == a)).tolist() for a in range(pr.n_agents)]
     for k in range(pr.n_agents + 1):
@@ -79,6 +81,12 @@ def test_part_bounds_hold_every_plan(seed: int) -> None:
                 if under:
                     assert kb >= max(under), ((*prefix, j), kb, max(under))
                 assert kb <= bound
+            assert bound <= lp.reuse(prefix) <= bound + 1e-6 * abs(bound) + 1.0
+            for q in range(pr.n_agents + 1):  # this LP's duals bound every other part too
+                for other in itertools.product(*routes[:q]):
+                    there = [v for zs, v in best.items() if zs[:q] == other]
+                    if there:
+                        assert lp.reuse(other) >= max(there), (prefix, other)
 
 
 def _lp_optimum(lp: cpsat_lp.PartLP, fixed: tuple[int, ...]) -> float:

@@ -18,6 +18,9 @@ d = c - A^T y (a y_i whose side is infinite counts as 0), plus a margin for the 
 sums (1e-9 of the terms' absolute sum, and 1). Since b.obj is integral, a part whose bound is
 below V + 1 holds no plan above V: the same statement as CP-SAT's INFEASIBLE under the floor
 V + 1, with the rounding error E of :mod:`.cpsat` then added by ``unscale`` as for CP-SAT's.
+The same duals bound every other part too (its fixed z's terms d_j instead of max(0, d_j)):
+:meth:`PartLP.reuse` tries the last LP's before a part's own LP is solved (on the slew instance
+71 LPs per split master instead of 81).
 The LP is not built with varying P_D (the T_g rows are scaled by CP-SAT's model only).
 """
 
@@ -70,6 +73,8 @@ class PartLP:
         self.scale = 1.0
         self.resp = linear_solver_pb2.MPSolutionResponse()
         self.primal = True
+        self.last_d: Array | None = None  # min(d, 0) of the last LP, for :meth:`reuse`
+        self.last_base = math.inf
 
     def set_objective(self, obj: Array) -> None:
         """The scaled integer objective (maximised), given to glop divided by its largest
@@ -83,6 +88,7 @@ class PartLP:
         o.SetMaximization()
         self.s.SetSolverSpecificParametersAsString(GLOP_PRIMAL)
         self.primal = True
+        self.last_d = None  # its d belongs to the old objective
 
     def bound(self, fixed: Sequence[int], nxt: Sequence[int] = ()) -> tuple[float, list[float]]:
         """A proven upper bound of b.obj.v over the part's LP (module docstring), inf when glop
@@ -98,6 +104,7 @@ class PartLP:
                 self.s.SetSolverSpecificParametersAsString(GLOP_DUAL)
                 self.primal = False
             if st != pywraplp.Solver.OPTIMAL:
+                self.last_d = None
                 return math.inf, [math.inf] * len(nxt)
             self.s.FillSolutionResponseProto(self.resp)  # (before the bounds change back)
         finally:
@@ -114,7 +121,19 @@ class PartLP:
         total = float(rows.sum() + cols.sum())
         # the floating-point sums' error, generously
         total += 1e-9 * float(np.abs(rows).sum() + np.abs(cols).sum()) + 1.0
+        # the same duals bound any other part P: total - sum_{fixed} min(d, 0) + sum_P min(d, 0)
+        self.last_d = np.minimum(d, 0.0)
+        self.last_base = (
+            total - float(self.last_d[list(fixed)].sum()) + 1e-9 * float(np.abs(self.last_d).sum())
+        )
         return total, [total + min(float(d[j]), 0.0) for j in nxt]
+
+    def reuse(self, fixed: Sequence[int]) -> float:
+        """The bound of a part from the last LP's duals (any part: its fixed z's terms d_j
+        instead of max(0, d_j)); inf before the first LP."""
+        if self.last_d is None:
+            return math.inf
+        return self.last_base + float(self.last_d[list(fixed)].sum())
 
 
 def part_lp(b: CpsatBackend) -> PartLP | None:

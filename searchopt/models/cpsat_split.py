@@ -148,8 +148,12 @@ def split_master(
         nonlocal top
         fixed, lb, solved = todo[i]
         if lp is not None and not solved and not (lb is not None and lb < best + 1):
-            lb = part_bound(fixed)
-            todo[i] = (fixed, lb, True)
+            again = lp.reuse(fixed)  # the last LP's duals may refute it already
+            if again < best + 1:
+                lb = again
+            else:
+                lb = part_bound(fixed)
+                todo[i] = (fixed, lb, True)
         if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
             del todo[i]
             kid_bounds.pop(fixed, None)
