@@ -1,7 +1,10 @@
 """CP-SAT's route-fixed first phase (models/cpsat.py, README "CP-SAT parameters"): on seeded tiny
 instances its plan flies the hint's routes, is feasible and scored by ``evaluate`` at least as
 high as the coupled plan, and equals the best plan on those routes found by enumeration; the
-master it returns carries no bound, and the loop then proves the same optimum as brute force."""
+master it returns carries no bound, and the loop then proves the same optimum as brute force.
+The phase on the reduced model (models/cpsat_phase.py) reaches the same CP-SAT optimum as the
+phase on the full model with the routes' z fixed, and every solution it reports, mapped back,
+satisfies every row of the full proto and scores there what it scored in the reduced model."""
 
 from __future__ import annotations
 
@@ -9,11 +12,12 @@ import itertools
 
 import numpy as np
 import pytest
+from ortools.sat.python import cp_model
 
 from searchopt.budget import Budget
 from searchopt.evaluate import evaluate
 from searchopt.looks import build_looks
-from searchopt.models import bruteforce, common, cpsat, jointmodel
+from searchopt.models import bruteforce, common, cpsat, cpsat_phase, jointmodel
 from searchopt.plan import AgentPlan, Plan
 from searchopt.problem import HorizonProblem
 
@@ -103,3 +107,75 @@ def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
         ran = phase or cpsat.default_route_phase(be.md)
         assert not be.route_phase  # spent (or never on)
         assert int(res.info["iterations"]) >= (2 if ran else 1)  # type: ignore[call-overload]
+
+
+def _phase(seed: int, reduced: bool) -> tuple[cpsat.CpsatBackend, jointmodel.ModelData, np.ndarray]:
+    """The route-fixed phase of tiny(seed) on the reduced or the full model."""
+    pr = tiny(seed)
+    lt = build_looks(pr)
+    start = common.warm_start(pr, lt)
+    md = jointmodel.build_model(pr, lt)
+    budget = Budget(time_limit=30)
+    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=True, reduced_phase=reduced)
+    lam = evaluate(pr, start).objective if md.rate else 0.0
+    be.set_objective(md.c_reward - lam * md.c_time)
+    res = be.solve(30.0, md.encode(start), *common.master_gaps(md, budget, lam))
+    assert res.status == "partial" and res.values is not None
+    hint = md.encode(start)
+    assert hint is not None
+    return be, md, hint
+
+
+def test_enough_slew_instances() -> None:
+    """The seeds hold slew instances (where the default phase runs) and others."""
+    assert 5 <= sum(bool(config(s)["slew"]) for s in SEEDS) <= len(SEEDS) - 5
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_reduced_phase_reaches_the_full_phase_optimum(seed: int) -> None:
+    full, _, _ = _phase(seed, False)
+    red, _, _ = _phase(seed, True)
+    assert full.cp_status == red.cp_status == cp_model.OPTIMAL
+    # the same scaled objective (the reduced one carries the fixed part as its offset)
+    assert red.cp_value == full.cp_value
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_reduced_solutions_are_full_model_solutions(seed: int) -> None:
+    be, md, start = _phase(seed, False)  # the full proto with the objective set
+    zs = (md.z0 + np.flatnonzero(start[md.z0 : md.y0] > 0.5)).tolist()
+    red = cpsat_phase.Reduced(be, zs)
+    assert red.model is not None
+    assert len(red.free) < md.n  # the other routes' z at least are out
+    sol = cp_model.CpSolver()
+    sol.parameters.enumerate_all_solutions = False
+    sol.parameters.num_workers = 1
+    sol.parameters.max_time_in_seconds = 20
+    got: list[tuple[np.ndarray, int]] = []
+
+    class Cb(cp_model.CpSolverSolutionCallback):
+        def on_solution_callback(self) -> None:
+            r = list(self.response_proto.solution)
+            o = red.model.model_proto.objective  # type: ignore[union-attr]
+            inner = sum(a * r[j] for j, a in zip(o.vars, o.coeffs, strict=True))
+            got.append((red.expand(r), inner + red.offset))
+
+    assert sol.solve(red.model, Cb()) == cp_model.OPTIMAL
+    p = be.m.model_proto
+    for v, value in got:
+        assert np.array_equal(v, np.rint(v))
+        vi = v.astype(np.int64)
+        assert vi[zs].tolist() == [1] * len(zs)
+        for c in p.constraints:
+            lin = c.linear
+            act = int(sum(a * int(vi[j]) for j, a in zip(lin.vars, lin.coeffs, strict=True)))
+            d = list(lin.domain)
+            assert d[0] <= act <= d[-1]
+        for j, var in enumerate(p.variables):
+            d = list(var.domain)
+            assert d[0] <= vi[j] <= d[-1]
+        o = p.objective
+        assert sum(a * int(vi[j]) for j, a in zip(o.vars, o.coeffs, strict=True)) == value
+    # the best of them is a feasible plan on the hint's routes (evaluate raises otherwise)
+    plan = md.decode(be.unscaled(got[-1][0]))
+    evaluate(md.problem, plan)

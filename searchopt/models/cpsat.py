@@ -28,6 +28,7 @@ from ..problem import HorizonProblem
 from ..result import SolveResult
 from .common import Event, Master, solve_exact
 from .cpsat_cuts import FirstLooks, first_look_rows
+from .cpsat_phase import route_fixed
 from .cpsat_split import SPLIT_AFTER, default_split, split_master
 from .jointmodel import ModelData, Row, T, U
 
@@ -88,7 +89,9 @@ class CpsatBackend:
 
     ``route_phase`` (default: :func:`default_route_phase`): the first solve is the master with the
     hint's routes fixed, a "partial" master whose best plan the loop takes as its incumbent,
-    lambda and next hint (:meth:`_route_fixed`; models/README.md "CP-SAT parameters").
+    lambda and next hint (:meth:`_route_fixed`; models/README.md "CP-SAT parameters"); with
+    ``reduced_phase`` (default) on the model reduced to the fixed routes (:mod:`.cpsat_phase`,
+    constant P_D).
 
     ``eager`` (default: :func:`eager_rows`): every row in CP-SAT's LP from its first solve
     (``add_lp_constraints_lazily`` false) instead of rows added as the LP violates them.
@@ -117,12 +120,14 @@ class CpsatBackend:
         split: bool | None = None,
         inprocessing: bool | None = None,
         root_cuts: bool | None = None,
+        reduced_phase: bool = True,
     ) -> None:
         self.md, self.budget = md, budget
         self.eager = eager_rows(md) if eager is None else eager
         self.inprocessing = sat_inprocessing(md) if inprocessing is None else inprocessing
         # the route-fixed first phase (:meth:`_route_fixed`)
         self.route_phase = default_route_phase(md) if route_phase is None else route_phase
+        self.reduced_phase = reduced_phase  # the phase on the reduced model (.cpsat_phase)
         # decided before the phase runs (``route_phase`` is cleared once it has)
         self.root_cuts = (
             default_root_cuts(self.eager, self.route_phase) if root_cuts is None else root_cuts
@@ -195,7 +200,11 @@ class CpsatBackend:
 
     def values(self, response: cp_model.CpSolverResponse) -> Array:
         """The unscaled solution vector of a CP-SAT response."""
-        v = np.fromiter(response.solution, np.float64)[: self.md.n]
+        return self.unscaled(np.fromiter(response.solution, np.float64))
+
+    def unscaled(self, v: Array) -> Array:
+        """The model's variables of a scaled proto vector ``v`` (T_g / S back to t_g)."""
+        v = v[: self.md.n].copy()
         v[self.is_t[: self.md.n]] /= self.S
         return v
 
@@ -265,6 +274,12 @@ class CpsatBackend:
         full model at least as good as the hint, its bound none (it is not one of the full
         master); the loop then solves the master again from its best plan."""
         zs = (self.md.z0 + np.flatnonzero(start[self.md.z0 : self.md.y0] > 0.5)).tolist()
+        if self.reduced_phase:
+            red = route_fixed(self, zs, start, time_limit, rel_gap, abs_gap)
+            if red is not None:
+                if red.status in ("error", "infeasible", "interrupted"):
+                    return red
+                return Master("partial", red.values, None)
         var = self.m.model_proto.variables
         for j in zs:
             var[j].domain[0] = 1
@@ -365,9 +380,12 @@ class CpsatBackend:
         """The callback that records each improving solution as an event."""
         return _Recorder(self, bounds)
 
-    def outcome(self, sol: cp_model.CpSolver, st: Any) -> tuple[Master, Any, float, float]:
+    def outcome(
+        self, sol: cp_model.CpSolver, st: Any, expand: Any = None
+    ) -> tuple[Master, Any, float, float]:
         """A finished solve as a Master with CP-SAT's status, objective and bound (scaled,
-        maximised); CP-SAT's own account of it appended to ``self.solves``."""
+        maximised); CP-SAT's own account of it appended to ``self.solves``; ``expand`` maps a
+        reduced model's solution to the full scaled vector (:mod:`.cpsat_phase`)."""
         r = sol.response_proto
         self.solves.append(
             {
@@ -384,7 +402,9 @@ class CpsatBackend:
             return (Master("infeasible", None, None, "the CP-SAT model is infeasible"), *cp)
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
             return (Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}"), *cp)
-        vals = self.values(r) if st != cp_model.UNKNOWN else None
+        vals = None
+        if st != cp_model.UNKNOWN:
+            vals = self.values(r) if expand is None else self.unscaled(expand(r.solution))
         bound = self.unscale(r.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
         return (Master("interrupted" if interrupt.requested() else status, vals, bound), *cp)
