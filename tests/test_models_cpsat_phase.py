@@ -59,14 +59,15 @@ def test_enough_instances() -> None:
     assert len(SEEDS) >= 10
 
 
+@pytest.mark.parametrize("reduced", [True, False])
 @pytest.mark.parametrize("seed", SEEDS)
-def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int) -> None:
+def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int, reduced: bool) -> None:
     pr = tiny(seed)
     lt = build_looks(pr)
     start = common.warm_start(pr, lt)
     md = jointmodel.build_model(pr, lt)
     budget = Budget(time_limit=30)
-    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=True)
+    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=True, reduced_phase=reduced)
     lam = evaluate(pr, start).objective if md.rate else 0.0
     be.set_objective(md.c_reward - lam * md.c_time)
     res = be.solve(30.0, md.encode(start), *common.master_gaps(md, budget, lam))
@@ -179,3 +180,17 @@ def test_reduced_solutions_are_full_model_solutions(seed: int) -> None:
     # the best of them is a feasible plan on the hint's routes (evaluate raises otherwise)
     plan = md.decode(be.unscaled(got[-1][0]))
     evaluate(md.problem, plan)
+
+
+def test_phase_branches_by_pseudo_costs_and_the_masters_on_the_lp() -> None:
+    """The phase's one worker branches by pseudo-costs, the masters' by the LP solution; an
+    option given in the budget still decides."""
+    pr = tiny(SEEDS[0])
+    md = jointmodel.build_model(pr)
+    be = cpsat.CpsatBackend(md, Budget(time_limit=30))
+    assert be.solver(1.0, 0.0, 0.0, phase=True).parameters.search_branching == (
+        cp_model.PSEUDO_COST_SEARCH
+    )
+    assert be.solver(1.0, 0.0, 0.0).parameters.search_branching == cp_model.LP_SEARCH
+    opt = cpsat.CpsatBackend(md, Budget(time_limit=30, options={"search_branching": "LP_SEARCH"}))
+    assert opt.solver(1.0, 0.0, 0.0, phase=True).parameters.search_branching == (cp_model.LP_SEARCH)

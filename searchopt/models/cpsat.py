@@ -284,7 +284,7 @@ class CpsatBackend:
         for j in zs:
             var[j].domain[0] = 1
         try:
-            res = self._run(time_limit, start, rel_gap, abs_gap, bounds=False)
+            res = self._run(time_limit, start, rel_gap, abs_gap, bounds=False, phase=True)
         finally:
             for j in zs:
                 var[j].domain[0] = 0
@@ -300,12 +300,13 @@ class CpsatBackend:
         abs_gap: float,
         bounds: bool = True,
         dtime: float | None = None,
+        phase: bool = False,
     ) -> Master:
         """One CP-SAT solve of the model as it stands (its objective domain and variable
         domains included), at most ``dtime`` deterministic time; CP-SAT's own status is kept in
         ``self.cp_status`` (INFEASIBLE is a proof under an objective floor, :mod:`.cpsat_split`)."""
         self.hint(self.m, start)
-        sol = self.solver(time_limit, rel_gap, abs_gap, bounds, dtime)
+        sol = self.solver(time_limit, rel_gap, abs_gap, bounds, dtime, phase=phase)
         rec = _Recorder(self, bounds)
         st = interrupt.run_waiting(lambda: sol.solve(self.m, rec), sol.stop_search)
         res, self.cp_status, self.cp_value, self.cp_bound = self.outcome(sol, st)
@@ -329,8 +330,10 @@ class CpsatBackend:
         bounds: bool = True,
         dtime: float | None = None,
         workers: int | None = None,
+        phase: bool = False,
     ) -> cp_model.CpSolver:
-        """A CpSolver with the fitted parameters (``workers``: default the budget's threads)."""
+        """A CpSolver with the fitted parameters (``workers``: default the budget's threads;
+        ``phase``: the route-fixed phase's, :meth:`_route_fixed`)."""
         sol = cp_model.CpSolver()
         p = sol.parameters
         p.num_workers = workers or self.budget.threads or 1
@@ -345,6 +348,15 @@ class CpsatBackend:
         p.cp_model_probing_level = 0
         if p.num_workers == 1:
             p.search_branching = cp_model.LP_SEARCH
+            if phase:
+                # with the routes fixed the search is a hunt for the phase's optimum (its bound
+                # is near from the root on): branching by pseudo-costs reached and proved it in
+                # fewer deterministic seconds on every slew seed tried (paper-4a-h3-slew-rate,
+                # seeds 0-5: 37.8 -> 18.8 on the reduced model, 0-2 on the full one 16.5 ->
+                # 11.7) and on the library's other phases (ten seeds each: tiny-2a-h2-slew-
+                # reward 0.130 -> 0.075, small-2a-h2-slew-rate 0.205 -> 0.180, the one-agent
+                # ones equal; exact-tried.md, "ninth session (D)")
+                p.search_branching = cp_model.PSEUDO_COST_SEARCH
             # without presolve its one worker never uses the symmetries CP-SAT detects (same
             # deterministic time on the 13 library instances that close): 1-5 ms saved
             p.symmetry_level = 0

@@ -244,7 +244,7 @@ def route_fixed(
     hint = m.model_proto.solution_hint
     hint.vars.extend(range(len(red.free)))
     hint.values.extend(hv[red.free].tolist())
-    sol = b.solver(time_limit, rel_gap, abs_gap, bounds=False)
+    sol = b.solver(time_limit, rel_gap, abs_gap, bounds=False, phase=True)
     rec = _Recorder(b, red)
     st = interrupt.run_waiting(lambda: sol.solve(m, rec), sol.stop_search)
     res, b.cp_status, b.cp_value, b.cp_bound = b.outcome(sol, st, red.expand)
