@@ -202,15 +202,19 @@ def _cap_looks(b: CpsatBackend, lo: Array, hi: Array) -> None:
     """u_gm fixed at 0 for m at or beyond the distinct slots of g's free covering tasks (at most
     one task per slot, so at most that many looks at g: module docstring)."""
     md = b.md
-    slot = md.lt.cand_slot
-    for cands, _, j, k in md.groups:
-        if j < 0 or md.kind[j] != U:
-            continue
-        live = cands[hi[cands] > 0]
-        kk = len(np.unique(slot[live]))
-        if kk < k:
-            hi[j + kk : j + k] = np.minimum(hi[j + kk : j + k], 0)
-            lo[j + kk : j + k] = np.minimum(lo[j + kk : j + k], 0)
+    gs = [(c, j, k) for c, _, j, k in md.groups if j >= 0 and md.kind[j] == U]
+    if not gs:
+        return
+    cands = np.concatenate([c for c, _, _ in gs])
+    g_of = np.repeat(np.arange(len(gs)), [len(c) for c, _, _ in gs])
+    live = hi[cands] > 0
+    ns = len(md.lt.slot_epoch)
+    pairs = np.unique(g_of[live] * ns + md.lt.cand_slot[cands[live]])
+    kk = np.bincount(pairs // ns, minlength=len(gs))  # distinct live slots per group
+    for (_, j, k), n in zip(gs, kk.tolist(), strict=True):
+        if n < k:
+            hi[j + n : j + k] = 0
+            lo[j + n : j + k] = np.minimum(lo[j + n : j + k], 0)
 
 
 class _Recorder(cp_model.CpSolverSolutionCallback):
@@ -237,10 +241,9 @@ def route_fixed(
     if red.model is None:
         return None
     m = red.model
-    b.hint(b.m, start)  # the full hint, mapped onto the free variables
-    full_hint = b.m.model_proto.solution_hint
-    hv = np.zeros(len(b.m.model_proto.variables), np.int64)
-    hv[list(full_hint.vars)] = list(full_hint.values)
+    # the full hint (as :meth:`.cpsat.CpsatBackend.hint` writes it) on the free variables
+    full = np.concatenate([start, b.fl.fill(start)])
+    hv = np.rint(np.where(b.is_t, full * b.S, full)).astype(np.int64)
     hint = m.model_proto.solution_hint
     hint.vars.extend(range(len(red.free)))
     hint.values.extend(hv[red.free].tolist())
