@@ -194,3 +194,18 @@ def test_phase_branches_by_pseudo_costs_and_the_masters_on_the_lp() -> None:
     assert be.solver(1.0, 0.0, 0.0).parameters.search_branching == cp_model.LP_SEARCH
     opt = cpsat.CpsatBackend(md, Budget(time_limit=30, options={"search_branching": "LP_SEARCH"}))
     assert opt.solver(1.0, 0.0, 0.0, phase=True).parameters.search_branching == (cp_model.LP_SEARCH)
+
+
+@pytest.mark.parametrize("seed", [s for s in SEEDS if config(s)["slew"]][:4])
+def test_reduced_phase_with_a_task_strategy_matches_bruteforce(seed: int) -> None:
+    """With an option set the strategy lists the tasks too (``CpsatBackend._strategy``): the
+    reduced phase keeps its free part, and the loop still proves brute force's optimum."""
+    pr = tiny(seed)
+    best = bruteforce.solve(pr).objective
+    budget = Budget(time_limit=30, options={"max_time_in_seconds": 30.0})
+    res, be = common.solve_exact(
+        pr, budget, "cpsat", lambda md, start: cpsat.CpsatBackend(md, budget, md.encode(start))
+    )
+    assert res.status == "optimal" and close(res.objective, best)
+    assert res.bound is not None and res.bound >= best * (1 - 1e-6)
+    assert int(res.info["iterations"]) >= 2  # type: ignore[call-overload]

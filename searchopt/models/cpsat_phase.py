@@ -118,7 +118,9 @@ class Reduced:
                 st.variable_selection_strategy = st0.variable_selection_strategy
                 st.domain_reduction_strategy = st0.domain_reduction_strategy
                 for j in kept:
-                    st.exprs.add(vars=[j], coeffs=[1])
+                    ex = st.exprs.add()
+                    ex.vars.append(j)
+                    ex.coeffs.append(1)
         self.model = m
 
     def expand(self, solution: Any) -> Array:
