@@ -5,16 +5,17 @@ the joint model cannot be non-zero: the other routes' z, the tasks x and slot ac
 the slots off the fixed routes (J3: y_s <= z_node(s) = 0, J2: y_s = sum x), and the looks u_gm
 beyond the looks the fixed routes can put on g. CP-SAT runs without presolve
 (:meth:`.cpsat.CpsatBackend.solver`), so it would keep them all in its LP and propagation; here
-they are taken out before it starts:
+they are taken out before it starts (benchmarks/results/exact-tried.md, "ninth session (D)"):
 
-* **fixing**: z at the hint's routes; bound propagation over the scaled proto's linear rows
-  (activity bounds, to a fixpoint) fixes what the routes force, e.g. y_s = 0 and its x_c = 0 off
-  the routes; for a group g with k_g looks (u_g0..u_g(k-1), J5: sum_m u_gm <= sum_{c covers g}
-  x_c) the looks m >= the number of distinct route slots that hold a free x covering g are 0
-  (at most one task per slot, J2), so their u are fixed at 0;
+* **fixing**: z at the hint's routes; bound propagation over the model's integer rows
+  (activity bounds, to a fixpoint; constant P_D only, :func:`applies`) fixes what the routes
+  force, e.g. y_s = 0 and its x_c = 0 off the routes; for a group g with k_g looks
+  (u_g0..u_g(k-1), J4: sum_m u_gm <= sum_{c covers g} x_c) the looks m >= the number of
+  distinct route slots that hold a free x covering g are 0 (at most one task per slot, J2), so
+  their u are fixed at 0;
 * **rows**: the fixed variables substituted (the row's domain shifted), a row whose activity
-  range lies inside its domain dropped (it holds for every value), a row whose range misses it
-  makes the phase infeasible (the hint's routes admit no plan: reported as such);
+  range lies inside its domain dropped (it holds for every value); where the propagation finds
+  a row that cannot hold, the full model's phase runs instead (and reports the infeasibility);
 * **objective**: the scaled integer objective of the full model on the free variables, the fixed
   ones' part as its offset, so every reduced solution scores exactly what its full vector
   scores (the same rounding; gaps and values as in the full model).
