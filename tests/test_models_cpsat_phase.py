@@ -209,3 +209,20 @@ def test_reduced_phase_with_a_task_strategy_matches_bruteforce(seed: int) -> Non
     assert res.status == "optimal" and close(res.objective, best)
     assert res.bound is not None and res.bound >= best * (1 - 1e-6)
     assert int(res.info["iterations"]) >= 2  # type: ignore[call-overload]
+
+
+def test_the_slew_phase_runs_one_worker_whatever_the_threads() -> None:
+    """Under slew the phase's solver has one worker (pseudo-cost branching) with two threads in
+    the budget, while the masters get the two; without slew rows the budget's threads decide."""
+    slew = next(s for s in SEEDS if config(s)["slew"])
+    plain = next(s for s in SEEDS if not config(s)["slew"])
+    md = jointmodel.build_model(tiny(slew))
+    assert md.n_slew_rows > 0
+    be = cpsat.CpsatBackend(md, Budget(time_limit=30, threads=2))
+    phase = be.solver(1.0, 0.0, 0.0, phase=True).parameters
+    assert phase.num_workers == 1 and phase.search_branching == cp_model.PSEUDO_COST_SEARCH
+    assert be.solver(1.0, 0.0, 0.0).parameters.num_workers == 2
+    md0 = jointmodel.build_model(tiny(plain))
+    assert md0.n_slew_rows == 0
+    be0 = cpsat.CpsatBackend(md0, Budget(time_limit=30, threads=2))
+    assert be0.solver(1.0, 0.0, 0.0, phase=True).parameters.num_workers == 2

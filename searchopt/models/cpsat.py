@@ -338,6 +338,12 @@ class CpsatBackend:
         sol = cp_model.CpSolver()
         p = sol.parameters
         p.num_workers = workers or self.budget.threads or 1
+        if phase and self.md.n_slew_rows:
+            # under slew the phase runs one worker whatever the threads: CP-SAT's 2-worker
+            # portfolio took 14.2 s wall against 8.5 s on paper-4a-h3-slew-rate's phase (seed 0,
+            # exact-tried.md, "eighth session (B)"), and with ``Budget.threads`` = k the split
+            # after it runs k parts at once (:mod:`.cpsat_split`)
+            p.num_workers = 1
         # fitted to the model (benchmarks/results/exact-tried.md, "CP-SAT"): one worker by
         # default, branching on the LP solution (the LP is near-integral once the routes are
         # fixed, so its dives find the optimum) over the full LP; no presolve (its probing
