@@ -1,7 +1,8 @@
 """Benchmark library of horizon instances with certified optima (models/README.md, "Library").
 
-``python -m searchopt.library [--out models/instances]`` regenerates every instance as
-HorizonProblem JSON plus the MILP as MPS, and ``optima.csv`` with the values of every solver.
+``python -m searchopt.library [--out models/instances] [--repeat 3]`` regenerates every instance
+as HorizonProblem JSON plus the MILP as MPS, and ``optima.csv`` with the values of every solver
+and the MILP's and CP-SAT's wall times (medians over ``--repeat`` solves).
 :func:`tiny_problem` builds the seeded random tiny instances of the tests.
 """
 
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import statistics
 import time
 from collections.abc import Callable
 from dataclasses import replace
@@ -158,12 +160,26 @@ FIELDS = [
 ]
 
 
-def solve_all(pr: HorizonProblem, budget: Budget) -> dict[str, object]:
+def solve_all(pr: HorizonProblem, budget: Budget, repeat: int = 1) -> dict[str, object]:
+    """Every solver's value on ``pr``; the MILP's and CP-SAT's wall times are the medians over
+    ``repeat`` solves (a 0.05 s solve varies by a third from run to run on one machine, which
+    moves the CP-SAT / MILP ratio of the small instances by as much). The solves repeated must
+    agree on status and objective (both backends are deterministic at one thread/worker)."""
     res = {
         n: get(n).solve(pr, budget)
         for n in ("milp", "cpsat", "decoupled", "coupled", "sequential-exact")
     }
     m, c = res["milp"], res["cpsat"]
+    wall = {"milp": [m.wall_s], "cpsat": [c.wall_s]}
+    for _ in range(repeat - 1):
+        for n, first in (("milp", m), ("cpsat", c)):
+            again = get(n).solve(pr, budget)
+            if (again.status, again.objective) != (first.status, first.objective):
+                raise RuntimeError(
+                    f"{n} on {pr.objective} instance: a repeated solve ended "
+                    f"{again.status} {again.objective} against {first.status} {first.objective}"
+                )
+            wall[n].append(again.wall_s)
     return {
         "agents": pr.n_agents,
         "horizon": pr.horizon,
@@ -177,8 +193,8 @@ def solve_all(pr: HorizonProblem, budget: Budget) -> dict[str, object]:
         "decoupled": res["decoupled"].objective,
         "coupled": res["coupled"].objective,
         "sequential_exact": res["sequential-exact"].objective,
-        "milp_s": round(m.wall_s, 3),
-        "cpsat_s": round(c.wall_s, 3),
+        "milp_s": round(statistics.median(wall["milp"]), 3),
+        "cpsat_s": round(statistics.median(wall["cpsat"]), 3),
     }
 
 
@@ -195,7 +211,15 @@ def main(argv: list[str] | None = None) -> None:
         default=None,
         help="CP-SAT workers (default: 1; a split master: parts at once, one worker each)",
     )
+    ap.add_argument(
+        "--repeat",
+        type=int,
+        default=3,
+        help="MILP and CP-SAT solves per instance; their times are the medians (default 3)",
+    )
     args = ap.parse_args(argv)
+    if args.repeat < 1:
+        ap.error(f"--repeat: must be >= 1, got {args.repeat}")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -206,7 +230,7 @@ def main(argv: list[str] | None = None) -> None:
         pr = build()
         pr.save(out / f"{name}.json")
         budget = Budget(time_limit=args.time_limit, threads=args.threads)
-        row = {"instance": name, **solve_all(pr, budget)}
+        row = {"instance": name, **solve_all(pr, budget, args.repeat)}
         lam = float(row["optimal"]) if pr.objective == "rate" else None  # type: ignore[arg-type]
         export(pr, out / f"{name}.mps", lam=lam)
         rows.append(row)

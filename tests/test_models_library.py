@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 from pathlib import Path
 
@@ -90,3 +91,45 @@ def test_builders_reproduce_the_committed_instances(name: str, tmp_path: Path) -
     the paper instances are built from and the JSON writer all unchanged)."""
     instances()[name]().save(tmp_path / "x.json")
     assert (tmp_path / "x.json").read_bytes() == (INST / f"{name}.json").read_bytes()
+
+
+def test_library_times_are_medians_over_repeats(monkeypatch: pytest.MonkeyPatch) -> None:
+    """solve_all's MILP and CP-SAT times are the medians of ``repeat`` solves (here of a wall
+    time made 3, 1, 2 s by hand), the values those of the first solve; a repeated solve that
+    disagrees is an error, not a silent row."""
+    import searchopt.library as library
+
+    pr = tiny_problem(0)
+    real = {n: get(n).solve(pr, Budget(time_limit=30)) for n in ("milp", "cpsat")}
+    walls = {"milp": iter([3.0, 1.0, 2.0]), "cpsat": iter([0.5, 0.7, 0.1])}
+
+    class Timed:
+        def __init__(self, name: str) -> None:
+            self.name = name
+
+        def solve(self, problem: HorizonProblem, budget: Budget) -> object:
+            if self.name not in walls:
+                return get(self.name).solve(problem, budget)
+            w = next(walls[self.name])
+            return dataclasses.replace(real[self.name], build_s=0.0, solve_s=w)
+
+    monkeypatch.setattr(library, "get", Timed)
+    row = library.solve_all(pr, Budget(time_limit=30), repeat=3)
+    assert row["milp_s"] == 2.0 and row["cpsat_s"] == 0.5
+    assert row["optimal"] == real["milp"].objective and row["cpsat"] == real["cpsat"].objective
+    # the second CP-SAT solve scores 0: the repeat disagrees with the first
+    walls["milp"], walls["cpsat"] = iter([1.0, 1.0]), iter([0.5, 0.7])
+    calls = {"cpsat": 0}
+
+    class Drifting(Timed):
+        def solve(self, problem: HorizonProblem, budget: Budget) -> object:
+            res = super().solve(problem, budget)
+            if self.name == "cpsat":
+                calls["cpsat"] += 1
+                if calls["cpsat"] == 2:
+                    return dataclasses.replace(res, objective=0.0)  # type: ignore[type-var]
+            return res
+
+    monkeypatch.setattr(library, "get", Drifting)
+    with pytest.raises(RuntimeError, match="cpsat"):
+        library.solve_all(pr, Budget(time_limit=30), repeat=2)
