@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -33,6 +34,7 @@ from .cpsat_split import SPLIT_AFTER, default_split, split_master
 from .jointmodel import ModelData, Row, T, U
 
 Array = np.ndarray
+Expand = Callable[[Any], Array]  # a reduced model's solution -> the full scaled vector
 SCALE = 1e9  # S = SCALE / max |c_j|: E / S <= n_terms * max|c| / (2 SCALE)
 ROUTE_PHASE = 0.2  # at most this share of the first master's time for the route-fixed phase
 # all rows in CP-SAT's LP from the start (not lazily) up to this many route combinations (the
@@ -61,16 +63,18 @@ def _option(p: Any, k: str, v: Any) -> None:
 class _Recorder(cp_model.CpSolverSolutionCallback):
     """Each improving solution as an :data:`~searchopt.models.common.Event` (unscaled values)."""
 
-    def __init__(self, backend: CpsatBackend, bounds: bool = True) -> None:
+    def __init__(
+        self, backend: CpsatBackend, bounds: bool = True, expand: Expand | None = None
+    ) -> None:
         super().__init__()
-        self.b, self.bounds = backend, bounds
+        self.b, self.bounds, self.expand = backend, bounds, expand
 
     def on_solution_callback(self) -> None:
         b = self.b
         b.events.append(
             (
                 time.perf_counter(),
-                b.values(self.response_proto),
+                b.values(self.response_proto, self.expand),
                 b.unscale(self.best_objective_bound) if self.bounds else None,
             )
         )
@@ -199,9 +203,11 @@ class CpsatBackend:
         """A CP-SAT bound of the scaled objective as a bound of c.v (module docstring)."""
         return (b + self.err) / self.S
 
-    def values(self, response: cp_model.CpSolverResponse) -> Array:
-        """The unscaled solution vector of a CP-SAT response."""
-        return self.unscaled(np.fromiter(response.solution, np.float64))
+    def values(self, response: cp_model.CpSolverResponse, expand: Expand | None = None) -> Array:
+        """The unscaled solution vector of a CP-SAT response; ``expand`` maps a reduced model's
+        solution to the full scaled vector first (:mod:`.cpsat_phase`)."""
+        s = response.solution
+        return self.unscaled(np.fromiter(s, np.float64) if expand is None else expand(s))
 
     def unscaled(self, v: Array) -> Array:
         """The model's variables of a scaled proto vector ``v`` (T_g / S back to t_g)."""
@@ -318,10 +324,15 @@ class CpsatBackend:
         m.clear_hints()  # (a reference taken before a clear is detached from the model)
         hint = m.model_proto.solution_hint  # (present, if empty, as CP-SAT has always had it)
         if start is not None:
-            start = np.concatenate([start, self.fl.fill(start)])
-            hv = np.rint(np.where(self.is_t, start * self.S, start)).astype(np.int64)
+            hv = self.scaled(start)
             hint.vars.extend(range(len(hv)))
             hint.values.extend(hv.tolist())
+
+    def scaled(self, start: Array) -> Array:
+        """``start`` (unscaled, the joint model's variables) as this proto's integer vector: the
+        J10 variables filled in, each T_g = round(S t_g) (the inverse of :meth:`unscaled`)."""
+        full = np.concatenate([start, self.fl.fill(start)])
+        return np.rint(np.where(self.is_t, full * self.S, full)).astype(np.int64)
 
     def solver(
         self,
@@ -395,12 +406,15 @@ class CpsatBackend:
             )
         return sol
 
-    def recorder(self, bounds: bool = True) -> cp_model.CpSolverSolutionCallback:
-        """The callback that records each improving solution as an event."""
-        return _Recorder(self, bounds)
+    def recorder(
+        self, bounds: bool = True, expand: Expand | None = None
+    ) -> cp_model.CpSolverSolutionCallback:
+        """The callback that records each improving solution as an event (``expand``: as in
+        :meth:`values`)."""
+        return _Recorder(self, bounds, expand)
 
     def outcome(
-        self, sol: cp_model.CpSolver, st: Any, expand: Any = None
+        self, sol: cp_model.CpSolver, st: Any, expand: Expand | None = None
     ) -> tuple[Master, Any, float, float]:
         """A finished solve as a Master with CP-SAT's status, objective and bound (scaled,
         maximised); CP-SAT's own account of it appended to ``self.solves``; ``expand`` maps a
@@ -421,9 +435,7 @@ class CpsatBackend:
             return (Master("infeasible", None, None, "the CP-SAT model is infeasible"), *cp)
         if st not in (cp_model.OPTIMAL, cp_model.FEASIBLE, cp_model.UNKNOWN):
             return (Master("error", None, None, f"CP-SAT ended with {sol.status_name(st)}"), *cp)
-        vals = None
-        if st != cp_model.UNKNOWN:
-            vals = self.values(r) if expand is None else self.unscaled(expand(r.solution))
+        vals = self.values(r, expand) if st != cp_model.UNKNOWN else None
         bound = self.unscale(r.best_objective_bound) if st != cp_model.UNKNOWN else None
         status = "optimal" if st == cp_model.OPTIMAL else "time_limit"
         return (Master("interrupted" if interrupt.requested() else status, vals, bound), *cp)

@@ -28,7 +28,6 @@ its plans matter, and they are plans of the full model with the same scaled scor
 
 from __future__ import annotations
 
-import time
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -220,18 +219,6 @@ def _cap_looks(b: CpsatBackend, lo: Array, hi: Array) -> None:
             lo[j + n : j + k] = np.minimum(lo[j + n : j + k], 0)
 
 
-class _Recorder(cp_model.CpSolverSolutionCallback):
-    """Each improving reduced solution as an event with its full (unscaled) values."""
-
-    def __init__(self, b: CpsatBackend, red: Reduced) -> None:
-        super().__init__()
-        self.b, self.red = b, red
-
-    def on_solution_callback(self) -> None:
-        v = self.b.unscaled(self.red.expand(self.response_proto.solution))
-        self.b.events.append((time.perf_counter(), v, None))
-
-
 def route_fixed(
     b: CpsatBackend, zs: list[int], start: Array, time_limit: float, rel_gap: float, abs_gap: float
 ) -> Master | None:
@@ -245,13 +232,11 @@ def route_fixed(
         return None
     m = red.model
     # the full hint (as :meth:`.cpsat.CpsatBackend.hint` writes it) on the free variables
-    full = np.concatenate([start, b.fl.fill(start)])
-    hv = np.rint(np.where(b.is_t, full * b.S, full)).astype(np.int64)
     hint = m.model_proto.solution_hint
     hint.vars.extend(range(len(red.free)))
-    hint.values.extend(hv[red.free].tolist())
+    hint.values.extend(b.scaled(start)[red.free].tolist())
     sol = b.solver(time_limit, rel_gap, abs_gap, bounds=False, phase=True)
-    rec = _Recorder(b, red)
+    rec = b.recorder(False, red.expand)  # each solution as an event with its full values
     st = interrupt.run_waiting(lambda: sol.solve(m, rec), sol.stop_search)
     res, b.cp_status, b.cp_value, b.cp_bound = b.outcome(sol, st, red.expand)
     return res
