@@ -60,6 +60,7 @@ def split(pr: HorizonProblem, budget: Budget, first_looks: bool = False) -> dict
         "masters": len(solves),
         "cpsat_wall_s": sum(s["wall_s"] for s in solves),
         "loop_rest_s": res.solve_s - sum(s["wall_s"] for s in solves),
+        "part_lp_s": backend.lp_s,  # glop's part LPs of a split master (in loop_rest_s)
         "dtime": sum(s["dtime"] for s in solves),
         "branches": sum(s["branches"] for s in solves),
         "lp_iterations": sum(s["lp_iterations"] for s in solves),

@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from ortools.sat.python import cp_model, cp_model_helper
@@ -32,6 +32,9 @@ from .cpsat_cuts import FirstLooks, first_look_rows
 from .cpsat_phase import route_fixed
 from .cpsat_split import SPLIT_AFTER, default_split, split_master
 from .jointmodel import ModelData, Row, T, U
+
+if TYPE_CHECKING:
+    from .cpsat_lp import PartLP
 
 Array = np.ndarray
 Expand = Callable[[Any], Array]  # a reduced model's solution -> the full scaled vector
@@ -173,6 +176,7 @@ class CpsatBackend:
         self.events: list[Event] = []
         self.solves: list[dict[str, float]] = []  # CP-SAT's own account of each master solve
         self.parts: list[dict[str, Any]] = []  # the split's parts (:mod:`.cpsat_split`)
+        self.part_lp: PartLP | None = None  # the split's part LP, built on its first master
         self.lp_s = 0.0  # wall time in the split's part LPs (:mod:`.cpsat_lp`)
 
     def _strategy(self, hint: Array | None) -> str:

@@ -140,8 +140,6 @@ def part_lp(b: CpsatBackend) -> PartLP | None:
     """The backend's part LP (built once, on its first split master), none with varying P_D."""
     if np.any(b.kind == T):
         return None
-    lp: PartLP | None = getattr(b, "_part_lp", None)
-    if lp is None:
-        lp = PartLP(b)
-        b._part_lp = lp  # type: ignore[attr-defined]
-    return lp
+    if b.part_lp is None:
+        b.part_lp = PartLP(b)
+    return b.part_lp

@@ -132,11 +132,16 @@ def split_master(
         for i, j in enumerate(nxt(fixed)):
             todo.insert(at + i, ((*fixed, j), None if kb is None else kb[i], False))
 
+    def refutes(lb: float | None) -> bool:
+        """Whether a part's LP bound proves it holds no plan above the incumbent (cpsat_lp: the
+        scaled objective is integral, so below V + 1 means at most V)."""
+        return lb is not None and lb < best + 1
+
     def needs_cpsat(t: tuple[tuple[int, ...], float | None, bool]) -> bool:
         """Whether a queued part is left to CP-SAT: its LP solved (or none) and not refuting
         it, and of the last agent or without a finite bound."""
         fixed, lb, solved = t
-        if lb is not None and lb < best + 1:
+        if refutes(lb):
             return False
         if lp is not None and not solved:
             return False
@@ -147,14 +152,14 @@ def split_master(
         place), True; else False, its LP bound kept with it for CP-SAT."""
         nonlocal top
         fixed, lb, solved = todo[i]
-        if lp is not None and not solved and not (lb is not None and lb < best + 1):
+        if lp is not None and not solved and not refutes(lb):
             again = lp.reuse(fixed)  # the last LP's duals may refute it already
-            if again < best + 1:
+            if refutes(again):
                 lb = again
             else:
                 lb = part_bound(fixed)
                 todo[i] = (fixed, lb, True)
-        if lb is not None and lb < best + 1:  # the LP refutes it (cpsat_lp)
+        if refutes(lb):
             del todo[i]
             kid_bounds.pop(fixed, None)
             note(fixed, best, True, 0.0, lb, False)
