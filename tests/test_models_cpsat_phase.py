@@ -9,6 +9,7 @@ satisfies every row of the full proto and scores there what it scored in the red
 from __future__ import annotations
 
 import itertools
+from typing import NamedTuple
 
 import numpy as np
 import pytest
@@ -62,15 +63,7 @@ def test_enough_instances() -> None:
 @pytest.mark.parametrize("reduced", [True, False])
 @pytest.mark.parametrize("seed", SEEDS)
 def test_route_phase_is_the_best_plan_on_the_hint_routes(seed: int, reduced: bool) -> None:
-    pr = tiny(seed)
-    lt = build_looks(pr)
-    start = common.warm_start(pr, lt)
-    md = jointmodel.build_model(pr, lt)
-    budget = Budget(time_limit=30)
-    be = cpsat.CpsatBackend(md, budget, md.encode(start), route_phase=True, reduced_phase=reduced)
-    lam = evaluate(pr, start).objective if md.rate else 0.0
-    be.set_objective(md.c_reward - lam * md.c_time)
-    res = be.solve(30.0, md.encode(start), *common.master_gaps(md, budget, lam))
+    pr, start, md, budget, lam, be, res = _run_phase(seed, reduced)
     assert res.status == "partial" and res.bound is None and res.values is not None
     plan = md.decode(res.values)
     assert [ap.path for ap in plan.agents] == [ap.path for ap in start.agents]
@@ -110,8 +103,21 @@ def test_solve_with_the_phase_matches_bruteforce(seed: int) -> None:
         assert int(res.info["iterations"]) >= (2 if ran else 1)  # type: ignore[call-overload]
 
 
-def _phase(seed: int, reduced: bool) -> tuple[cpsat.CpsatBackend, jointmodel.ModelData, np.ndarray]:
-    """The route-fixed phase of tiny(seed) on the reduced or the full model."""
+class PhaseRun(NamedTuple):
+    """One route-fixed phase of tiny(seed), from the coupled plan with lambda at its rate."""
+
+    pr: HorizonProblem
+    start: Plan
+    md: jointmodel.ModelData
+    budget: Budget
+    lam: float
+    be: cpsat.CpsatBackend
+    res: common.Master
+
+
+def _run_phase(seed: int, reduced: bool) -> PhaseRun:
+    """The route-fixed phase of tiny(seed) on the reduced or the full model (the backend's first
+    solve; a second ``be.solve`` is the full master)."""
     pr = tiny(seed)
     lt = build_looks(pr)
     start = common.warm_start(pr, lt)
@@ -121,6 +127,12 @@ def _phase(seed: int, reduced: bool) -> tuple[cpsat.CpsatBackend, jointmodel.Mod
     lam = evaluate(pr, start).objective if md.rate else 0.0
     be.set_objective(md.c_reward - lam * md.c_time)
     res = be.solve(30.0, md.encode(start), *common.master_gaps(md, budget, lam))
+    return PhaseRun(pr, start, md, budget, lam, be, res)
+
+
+def _phase(seed: int, reduced: bool) -> tuple[cpsat.CpsatBackend, jointmodel.ModelData, np.ndarray]:
+    """The route-fixed phase of tiny(seed) on the reduced or the full model."""
+    _, start, md, _, _, be, res = _run_phase(seed, reduced)
     assert res.status == "partial" and res.values is not None
     hint = md.encode(start)
     assert hint is not None
